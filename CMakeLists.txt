@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(trackcover VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TRACKCOVER_WERROR "Treat warnings as errors (CI)" OFF)
+option(TRACKCOVER_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TRACKCOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# Warnings for our own targets only, never for the Debian packages' headers.
+add_library(trackcover_warnings INTERFACE)
+target_compile_options(trackcover_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                     -Wnon-virtual-dtor)
+if(TRACKCOVER_WERROR)
+  target_compile_options(trackcover_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(sim)
+add_subdirectory(planners)
+add_subdirectory(tools)
+
+if(TRACKCOVER_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+
+if(TRACKCOVER_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,141 @@
+// World-step throughput against a bare Box2D world of the same bodies (velocities set, Step
+// called, nothing else), n = 10 .. 10000. Run: build/bin/bench_world
+#include <benchmark/benchmark.h>
+#include <box2d/box2d.h>
+
+#include <cmath>
+
+#include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/random.hpp"
+#include "trackcover/sim/world.hpp"
+
+using namespace trackcover;
+
+namespace {
+
+constexpr double kDt = 0.1;
+constexpr double kMaxSpeed = 1.5;  // m/s: 0.21 m per step, one Box2D step per world step
+
+// n vehicles on a jittered lattice with 10 m spacing, so density is the same for every n.
+struct Layout {
+  sim::Scenario scenario;
+  std::vector<Eigen::Vector2d> starts;
+  std::vector<Eigen::Vector2d> controls;
+};
+
+Layout MakeLayout(int n) {
+  Layout layout;
+  const int side = static_cast<int>(std::ceil(std::sqrt(n)));
+  sim::Scenario& s = layout.scenario;
+  s.name = "bench";
+  s.region = {0.0, side * 10.0, 0.0, side * 10.0};
+  s.t0 = 0.0;
+  s.tf = 1e5;
+  s.time_step = kDt;
+  sim::ManeuverInterval interval;
+  interval.start = s.t0;
+  interval.end = s.tf;
+  interval.heading = sim::ScalarDistribution::Uniform(0.0, 1.0);
+  interval.speed = sim::ScalarDistribution::Uniform(0.0, 0.001);
+  s.target.initial_mean = {5.0, 5.0};
+  s.target.intervals = {interval};
+  std::mt19937_64 rng = sim::MakeStream(1, sim::kStreamSampling);
+  for (int i = 0; i < n; ++i) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 3.0;
+    sensor.hull_radius = 0.5;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(kMaxSpeed);
+    s.sensors.push_back(sensor);
+    layout.starts.emplace_back((i % side + 0.3 + 0.4 * sim::UniformOpen01(rng)) * 10.0,
+                               (i / side + 0.3 + 0.4 * sim::UniformOpen01(rng)) * 10.0);
+    layout.controls.emplace_back(2.0 * sim::UniformOpen01(rng) - 1.0,
+                                 2.0 * sim::UniformOpen01(rng) - 1.0);
+  }
+  return layout;
+}
+
+class FixedControls : public sim::Planner {
+ public:
+  explicit FixedControls(std::vector<Eigen::Vector2d> u) : u_(std::move(u)) {}
+  std::string Name() const override { return "fixed"; }
+  void Setup(const sim::Scenario&, std::span<const Eigen::VectorXd>) override {}
+  void Act(const sim::Observation&, std::span<Eigen::Vector2d> controls) override {
+    for (std::size_t i = 0; i < controls.size(); ++i) controls[i] = u_[i];
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> u_;
+};
+
+void BM_BareBox2D(benchmark::State& state) {
+  const Layout layout = MakeLayout(static_cast<int>(state.range(0)));
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world.SetAllowSleeping(false);
+  const sim::Region& r = layout.scenario.region;
+  const b2BodyDef wall_def;
+  b2Body* wall = world.CreateBody(&wall_def);
+  const b2Vec2 c[4] = {{float(r.x_min), float(r.y_min)},
+                       {float(r.x_max), float(r.y_min)},
+                       {float(r.x_max), float(r.y_max)},
+                       {float(r.x_min), float(r.y_max)}};
+  for (int e = 0; e < 4; ++e) {
+    b2EdgeShape edge;
+    edge.SetTwoSided(c[e], c[(e + 1) % 4]);
+    wall->CreateFixture(&edge, 0.0f);
+  }
+  std::vector<b2Body*> bodies;
+  for (const Eigen::Vector2d& p : layout.starts) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.fixedRotation = true;
+    def.position.Set(float(p.x()), float(p.y()));
+    b2Body* body = world.CreateBody(&def);
+    b2CircleShape circle;
+    circle.m_radius = 0.5f;
+    body->CreateFixture(&circle, 1.0f);
+    bodies.push_back(body);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      bodies[i]->SetLinearVelocity(b2Vec2(float(layout.controls[i].x() * kMaxSpeed),
+                                          float(layout.controls[i].y() * kMaxSpeed)));
+    }
+    world.Step(float(kDt), 8, 3);
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_WorldStep(benchmark::State& state) {
+  const Layout layout = MakeLayout(static_cast<int>(state.range(0)));
+  sim::TargetTrack track;
+  track.times = {0.0, 1e5};
+  track.waypoints = {{5.0, 5.0}, {5.0, 5.0}};
+  track.headings = {0.0};
+  track.speeds = {0.0};
+  sim::World world(layout.scenario, layout.starts, {track});
+  FixedControls planner(layout.controls);
+  for (auto _ : state) world.Step(planner);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_WorldStepGridPlanner(benchmark::State& state) {
+  Layout layout = MakeLayout(static_cast<int>(state.range(0)));
+  for (std::size_t i = 0; i < layout.starts.size(); ++i) {
+    layout.scenario.sensors[i].initial_position = layout.starts[i];
+  }
+  sim::World world(layout.scenario, layout.starts, {});
+  auto planner = planners::BuiltinPlanners().Create(layout.scenario);
+  planner->Setup(layout.scenario, world.state().vehicle_states);
+  for (auto _ : state) world.Step(*planner);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_BareBox2D)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStep)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepGridPlanner)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,47 @@
+#pragma once
+// Typed, validated, string-settable planner parameters: each planner declares its parameters
+// once (name, type, default, range, doc); scenario files and --param set them by name.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::planners {
+
+enum class ParamType { kDouble, kInt, kBool, kChoice };
+
+struct ParamDecl {
+  std::string name;
+  ParamType type = ParamType::kDouble;
+  std::string default_value;
+  std::optional<double> min;  // inclusive, numeric types only
+  std::optional<double> max;
+  std::vector<std::string> choices;  // kChoice only
+  std::string doc;
+};
+
+// Validated values, every declared parameter present (defaults filled in).
+class ParamValues {
+ public:
+  double Double(const std::string& name) const;
+  int Int(const std::string& name) const;
+  bool Bool(const std::string& name) const;
+  const std::string& Choice(const std::string& name) const;
+  const std::map<std::string, std::string>& All() const { return values_; }
+  void Set(const std::string& name, std::string value) { values_[name] = std::move(value); }
+
+ private:
+  const std::string& Raw(const std::string& name) const;
+  std::map<std::string, std::string> values_;
+};
+
+// Checks `given` against `decls`: unknown names, unparsable values and out-of-range values
+// throw sim::ScenarioError at the parameter's location, listing what is accepted.
+ParamValues ValidateParams(const std::string& planner, const std::vector<ParamDecl>& decls,
+                           const std::vector<sim::PlannerParam>& given);
+
+std::string ToString(ParamType type);
+
+}  // namespace trackcover::planners

@@ -1,0 +1,41 @@
+#pragma once
+// Planner name -> factory. Filled by an explicit call (BuiltinPlanners), never by static
+// initialisers, which a static library's linker may drop.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trackcover/planners/params.hpp"
+#include "trackcover/sim/planner.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::planners {
+
+using PlannerFactory =
+    std::function<std::unique_ptr<sim::Planner>(const sim::Scenario&, const ParamValues&)>;
+
+struct PlannerEntry {
+  std::string name;
+  std::string summary;
+  std::vector<ParamDecl> params;
+  PlannerFactory make;
+};
+
+class PlannerRegistry {
+ public:
+  void Add(PlannerEntry entry);  // throws on a duplicate name
+  const PlannerEntry* Find(const std::string& name) const;
+  std::vector<std::string> Names() const;
+  const std::vector<PlannerEntry>& Entries() const { return entries_; }
+  // The scenario's planner (name and params), validated; unknown name -> ScenarioError.
+  std::unique_ptr<sim::Planner> Create(const sim::Scenario& scenario) const;
+
+ private:
+  std::vector<PlannerEntry> entries_;
+};
+
+// Every planner that ships with trackcover.
+PlannerRegistry BuiltinPlanners();
+
+}  // namespace trackcover::planners

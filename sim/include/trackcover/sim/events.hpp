@@ -1,0 +1,32 @@
+#pragma once
+// Per-step events: transient, produced by one World::Step and replaced by the next.
+#include <vector>
+
+namespace trackcover::sim {
+
+// Sensor `sensor` has target `target` inside its FoV at the end of step `step` (eq. 3).
+struct DetectionEvent {
+  int step = 0;  // the step that ended at `time` (1..K)
+  double time = 0.0;
+  int sensor = 0;
+  int target = 0;
+};
+
+// Two hulls (or a hull and the region's wall) started touching during step `step`.
+struct ContactEvent {
+  static constexpr int kWall = -1;
+  int step = 0;
+  double time = 0.0;
+  int vehicle = 0;
+  int other = kWall;  // another vehicle's index, or kWall
+};
+
+struct StepEvents {
+  std::vector<DetectionEvent> detections;
+  std::vector<ContactEvent> contacts;
+  // Vehicles whose position Box2D changed this step (a contact pushed them off their plan).
+  std::vector<int> displaced_vehicles;
+  int clamped_controls = 0;  // control components a planner asked outside [-1, 1]
+};
+
+}  // namespace trackcover::sim

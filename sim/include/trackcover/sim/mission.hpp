@@ -1,0 +1,45 @@
+#pragma once
+// One closed-loop mission: initial positions and target tracks from the seed, the planner set
+// up once, then the world stepped to Tf with everything recorded.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trackcover/sim/events.hpp"
+#include "trackcover/sim/planner.hpp"
+#include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_model.hpp"
+
+namespace trackcover::sim {
+
+struct MissionOptions {
+  int num_targets = 1;
+  // Called after each step with (steps done, total steps); for progress display only.
+  std::function<void(int, int)> on_step;
+};
+
+struct MissionRecord {
+  std::string planner;
+  std::uint64_t seed = 0;
+  std::vector<double> times;                                 // t_0 .. t_K
+  std::vector<std::vector<Eigen::VectorXd>> vehicle_states;  // [k][i], k = 0..K
+  std::vector<std::vector<Eigen::Vector2d>> controls;        // [k][i], u over step k, k = 0..K-1
+  std::vector<TargetTrack> targets;
+  std::vector<std::vector<Eigen::Vector2d>> target_positions;  // [k][m], k = 0..K
+  std::vector<DetectionEvent> detections;
+  std::vector<ContactEvent> contacts;
+  std::optional<double> first_detection_time;
+  int clamped_controls = 0;
+  int displaced_vehicle_steps = 0;
+  double setup_seconds = 0.0;  // planner set-up (planning) time
+  double wall_seconds = 0.0;   // the whole mission, set-up included
+};
+
+// Tracks come from MakeStream(seed, kStreamTargetTrack, m), starts from InitialPositions(seed).
+MissionRecord RunMission(const Scenario& scenario, Planner& planner, std::uint64_t seed,
+                         const MissionOptions& options = {});
+
+}  // namespace trackcover::sim

@@ -1,0 +1,34 @@
+#pragma once
+// The closed-loop planner interface the world calls in the first phase of every step.
+// Concrete planners and their registry live in planners/; sim only knows this contract.
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "trackcover/sim/events.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::sim {
+
+// What a planner may see at the start of a step: never the target's true track.
+struct Observation {
+  int step = 0;       // 0-based index of the step about to be taken
+  double time = 0.0;  // t_step
+  std::span<const Eigen::VectorXd> vehicle_states;
+  std::span<const DetectionEvent> detections_so_far;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string Name() const = 0;
+  // Once, before the first step, from the scenario and the vehicles' initial states.
+  virtual void Setup(const Scenario& scenario, std::span<const Eigen::VectorXd> initial_states) = 0;
+  // One control per vehicle; components outside [-1, 1] are clamped by the world and counted.
+  virtual void Act(const Observation& observation, std::span<Eigen::Vector2d> controls) = 0;
+  // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
+  virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
+};
+
+}  // namespace trackcover::sim

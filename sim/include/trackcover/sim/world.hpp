@@ -1,0 +1,63 @@
+#pragma once
+// The discrete-time world. Each Step runs a fixed phase order:
+//   1. the planner observes and acts      4. state written back from Box2D
+//   2. vehicle dynamics (exact ZOH)       5. targets advance to t_{k+1}
+//   3. Box2D resolves contacts            6. detections recorded as per-step events
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "trackcover/sim/events.hpp"
+#include "trackcover/sim/planner.hpp"
+#include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_model.hpp"
+#include "trackcover/sim/vehicle.hpp"
+
+namespace trackcover::sim {
+
+class PhysicsWorld;  // Box2D adapter, private to sim
+
+// Everything a step changes.
+struct WorldState {
+  int step = 0;
+  double time = 0.0;
+  std::vector<Eigen::VectorXd> vehicle_states;  // position = first two components
+  std::vector<Eigen::Vector2d> last_controls;   // u applied over the previous step
+  std::vector<Eigen::Vector2d> target_positions;
+  std::vector<DetectionEvent> detections;  // all so far, in step order
+};
+
+class World {
+ public:
+  // `scenario` must outlive the world. Targets may be empty (a planning-only flight).
+  World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_positions,
+        std::vector<TargetTrack> targets);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldState& state() const { return state_; }
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<TargetTrack>& targets() const { return targets_; }
+  bool Done() const { return state_.step >= scenario_.NumSteps(); }
+
+  // The planner is set up by the caller (Mission) before the first step.
+  const StepEvents& Step(Planner& planner);
+  const StepEvents& last_events() const { return events_; }
+
+ private:
+  void RecordDetections();
+
+  const Scenario& scenario_;
+  std::vector<DiscreteDynamics> discrete_;  // per vehicle, at the world time step
+  std::vector<TargetTrack> targets_;
+  WorldState state_;
+  StepEvents events_;
+  std::vector<Eigen::Vector2d> controls_;      // scratch, reused every step
+  std::vector<Eigen::Vector2d> planned_next_;  // positions the dynamics asked for
+  std::vector<Eigen::Vector2d> positions_before_;
+  std::unique_ptr<PhysicsWorld> physics_;
+};
+
+}  // namespace trackcover::sim

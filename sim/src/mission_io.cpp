@@ -1,0 +1,108 @@
+#include "trackcover/sim/mission_io.hpp"
+
+#include "trackcover/sim/output_files.hpp"
+
+namespace trackcover::sim {
+namespace {
+
+std::string TrajectoriesCsv(const MissionRecord& record) {
+  std::string out = "step,time,vehicle,x,y\n";
+  for (std::size_t k = 0; k < record.vehicle_states.size(); ++k) {
+    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
+    for (std::size_t i = 0; i < record.vehicle_states[k].size(); ++i) {
+      const Eigen::VectorXd& s = record.vehicle_states[k][i];
+      out +=
+          prefix + std::to_string(i) + "," + FormatNumber(s[0]) + "," + FormatNumber(s[1]) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string ControlsCsv(const MissionRecord& record) {
+  std::string out = "step,time,vehicle,ux,uy\n";
+  for (std::size_t k = 0; k < record.controls.size(); ++k) {
+    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
+    for (std::size_t i = 0; i < record.controls[k].size(); ++i) {
+      const Eigen::Vector2d& u = record.controls[k][i];
+      out +=
+          prefix + std::to_string(i) + "," + FormatNumber(u.x()) + "," + FormatNumber(u.y()) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string TargetCsv(const MissionRecord& record) {
+  std::string out = "step,time,target,x,y\n";
+  for (std::size_t k = 0; k < record.target_positions.size(); ++k) {
+    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
+    for (std::size_t m = 0; m < record.target_positions[k].size(); ++m) {
+      const Eigen::Vector2d& x = record.target_positions[k][m];
+      out +=
+          prefix + std::to_string(m) + "," + FormatNumber(x.x()) + "," + FormatNumber(x.y()) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string DetectionsCsv(const MissionRecord& record) {
+  std::string out = "step,time,sensor,target\n";
+  for (const DetectionEvent& e : record.detections) {
+    out += std::to_string(e.step) + "," + FormatNumber(e.time) + "," + std::to_string(e.sensor) +
+           "," + std::to_string(e.target) + "\n";
+  }
+  return out;
+}
+
+std::string ContactsCsv(const MissionRecord& record) {
+  std::string out = "step,time,vehicle,other\n";
+  for (const ContactEvent& e : record.contacts) {
+    out += std::to_string(e.step) + "," + FormatNumber(e.time) + "," + std::to_string(e.vehicle) +
+           "," + (e.other == ContactEvent::kWall ? std::string("wall") : std::to_string(e.other)) +
+           "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& MissionOutputFiles() {
+  static const std::vector<std::string> kFiles = {"trajectories.csv", "controls.csv",
+                                                  "target.csv",       "detections.csv",
+                                                  "contacts.csv",     "summary.json"};
+  return kFiles;
+}
+
+void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scenario,
+                         const MissionRecord& record) {
+  // Render every file before writing any, so a formatting failure writes nothing.
+  const std::string trajectories = TrajectoriesCsv(record);
+  const std::string controls = ControlsCsv(record);
+  const std::string target = TargetCsv(record);
+  const std::string detections = DetectionsCsv(record);
+  const std::string contacts = ContactsCsv(record);
+  JsonObject summary;
+  summary.Add("scenario", scenario.name)
+      .Add("planner", record.planner)
+      .Add("seed", static_cast<unsigned long long>(record.seed))
+      .Add("sensors", scenario.NumSensors())
+      .Add("targets", static_cast<int>(record.targets.size()))
+      .Add("steps", static_cast<int>(record.controls.size()))
+      .Add("time_step", scenario.time_step)
+      .Add("first_detection_time", record.first_detection_time)
+      .Add("detection_events", static_cast<int>(record.detections.size()))
+      .Add("contact_events", static_cast<int>(record.contacts.size()))
+      .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
+      .Add("clamped_controls", record.clamped_controls)
+      .Add("setup_seconds", record.setup_seconds)
+      .Add("wall_seconds", record.wall_seconds);
+  const std::string summary_text = summary.Text();
+
+  WriteFileAtomically(dir / "trajectories.csv", trajectories);
+  WriteFileAtomically(dir / "controls.csv", controls);
+  WriteFileAtomically(dir / "target.csv", target);
+  WriteFileAtomically(dir / "detections.csv", detections);
+  WriteFileAtomically(dir / "contacts.csv", contacts);
+  WriteFileAtomically(dir / "summary.json", summary_text);
+}
+
+}  // namespace trackcover::sim

@@ -1,0 +1,391 @@
+#include "trackcover/sim/scenario_loader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <utility>
+
+#include "yaml_reader.hpp"
+
+namespace trackcover::sim {
+namespace {
+
+// Times in the file are decimal literals, so interval boundaries and tf - t0 = K dt only hold
+// up to rounding; these tolerances absorb that and nothing more.
+constexpr double kTimeTolerance = 1e-9;                // absolute, on interval boundaries
+constexpr double kStepTolerance = 1e-9;                // relative, on (tf - t0) / time_step
+constexpr double kSymmetryTolerance = 1e-12;           // relative, on the covariance
+constexpr std::uint64_t kMaxSensorsPerGroup = 100000;  // guards int overflow downstream
+constexpr double kMaxSteps = 1e8;
+
+std::string Fmt(double value) {
+  return DescribeNumber(value);
+}
+
+std::string Point(const Eigen::Vector2d& p) {
+  return "(" + Fmt(p.x()) + ", " + Fmt(p.y()) + ")";
+}
+
+double Positive(const YamlValue& value) {
+  const double x = value.AsNumber();
+  if (!(x > 0.0)) value.Fail("must be > 0, got " + Fmt(x));
+  return x;
+}
+
+double NonNegative(const YamlValue& value) {
+  const double x = value.AsNumber();
+  if (!(x >= 0.0)) value.Fail("must be >= 0, got " + Fmt(x));
+  return x;
+}
+
+std::string Choice(const YamlValue& value, const std::vector<std::string>& choices) {
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  if (!value.IsScalar()) value.Fail("expected one of " + list + ", got " + value.Describe());
+  const std::string text = value.AsString();
+  if (std::find(choices.begin(), choices.end(), text) == choices.end()) {
+    value.Fail("expected one of " + list + ", got " + value.Describe());
+  }
+  return text;
+}
+
+Region ReadRegion(const YamlValue& value) {
+  YamlMap map(value, {"x_min", "x_max", "y_min", "y_max"});
+  Region region;
+  region.x_min = map.Required("x_min").AsNumber();
+  const YamlValue x_max = map.Required("x_max");
+  region.x_max = x_max.AsNumber();
+  if (!(region.x_max > region.x_min)) {
+    x_max.Fail("must be greater than x_min = " + Fmt(region.x_min) + ", got " + Fmt(region.x_max));
+  }
+  region.y_min = map.Required("y_min").AsNumber();
+  const YamlValue y_max = map.Required("y_max");
+  region.y_max = y_max.AsNumber();
+  if (!(region.y_max > region.y_min)) {
+    y_max.Fail("must be greater than y_min = " + Fmt(region.y_min) + ", got " + Fmt(region.y_max));
+  }
+  map.Finish();
+  return region;
+}
+
+void ReadHorizon(const YamlValue& value, Scenario& scenario) {
+  YamlMap map(value, {"t0", "tf"});
+  scenario.t0 = map.Required("t0").AsNumber();
+  const YamlValue tf = map.Required("tf");
+  scenario.tf = tf.AsNumber();
+  if (!(scenario.tf > scenario.t0)) {
+    tf.Fail("must be greater than t0 = " + Fmt(scenario.t0) + ", got " + Fmt(scenario.tf));
+  }
+  map.Finish();
+}
+
+void ReadTimeStep(const YamlValue& value, Scenario& scenario) {
+  scenario.time_step = Positive(value);
+  const double span = scenario.tf - scenario.t0;
+  const double steps = span / scenario.time_step;
+  const double rounded = std::round(steps);
+  if (steps < 1.0 - kStepTolerance) {
+    value.Fail("is longer than the horizon tf - t0 = " + Fmt(span));
+  }
+  if (std::abs(steps - rounded) > kStepTolerance * steps) {
+    value.Fail("the horizon tf - t0 = " + Fmt(span) + " is not an integer number of time steps (" +
+               Fmt(span) + " / " + Fmt(scenario.time_step) + " = " + Fmt(steps) + ")");
+  }
+  if (rounded > kMaxSteps) {
+    value.Fail("gives " + Fmt(rounded) + " steps over the horizon, more than " + Fmt(kMaxSteps));
+  }
+}
+
+enum class Quantity { kHeading, kSpeed };
+
+ScalarDistribution ReadDistribution(const YamlValue& value, Quantity quantity) {
+  YamlMap map = YamlMap::AnyKeys(value);  // keys depend on `distribution`
+  const std::string kind = Choice(map.Required("distribution"), {"uniform", "truncated_normal"});
+  const bool is_angle = quantity == Quantity::kHeading;
+  auto read = [&](const char* key) {
+    const YamlValue v = map.Required(key);
+    return std::pair<YamlValue, double>(v, is_angle ? v.AsAngle() : v.AsNumber());
+  };
+  double mean = 0.0;
+  double sd = 1.0;
+  if (kind == "uniform") {
+    map.Restrict({"distribution", "low", "high"}, "for distribution: uniform");
+  } else {
+    map.Restrict({"distribution", "mean", "sd", "low", "high"},
+                 "for distribution: truncated_normal");
+    mean = read("mean").second;
+    const auto [sd_value, sd_number] = read("sd");
+    sd = sd_number;
+    if (!(sd > 0.0)) sd_value.Fail("must be > 0, got " + Fmt(sd));
+  }
+  const auto [low_value, low] = read("low");
+  if (quantity == Quantity::kSpeed && !(low >= 0.0)) {
+    low_value.Fail("a speed must be >= 0, got " + Fmt(low));
+  }
+  const auto [high_value, high] = read("high");
+  if (!(high >= low)) high_value.Fail("must be >= low = " + Fmt(low) + ", got " + Fmt(high));
+  if (is_angle && high - low > 2.0 * std::numbers::pi) {
+    high_value.Fail("the heading support [" + Fmt(low) + ", " + Fmt(high) + "] is wider than 2 pi");
+  }
+  map.Finish();
+  return kind == "uniform" ? ScalarDistribution::Uniform(low, high)
+                           : ScalarDistribution::TruncatedNormal(mean, sd, low, high);
+}
+
+Eigen::Matrix2d ReadCovariance(const YamlValue& value) {
+  Eigen::Matrix2d c = value.AsMatrix(2, 2);
+  const double scale = c.cwiseAbs().maxCoeff();
+  if (std::abs(c(0, 1) - c(1, 0)) > kSymmetryTolerance * scale) {
+    value.Fail("must be symmetric, got [0][1] = " + Fmt(c(0, 1)) + " and [1][0] = " + Fmt(c(1, 0)));
+  }
+  // Make it exactly symmetric so the Cholesky factor downstream sees what was meant.
+  c(0, 1) = c(1, 0) = 0.5 * (c(0, 1) + c(1, 0));
+  const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
+  if (!(c(0, 0) > 0.0) || !(det > 0.0)) {
+    value.Fail("must be positive definite, got [[" + Fmt(c(0, 0)) + ", " + Fmt(c(0, 1)) + "], [" +
+               Fmt(c(1, 0)) + ", " + Fmt(c(1, 1)) + "]] (determinant " + Fmt(det) + ")");
+  }
+  return c;
+}
+
+TargetModel ReadTarget(const YamlValue& value, double t0, double tf) {
+  YamlMap map(value, {"initial_position", "intervals"});
+  TargetModel target;
+  {
+    YamlMap initial(map.Required("initial_position"), {"mean", "covariance"});
+    target.initial_mean = initial.Required("mean").AsVector2();
+    target.initial_covariance = ReadCovariance(initial.Required("covariance"));
+    initial.Finish();
+  }
+  const YamlValue intervals = map.Required("intervals");
+  const auto items = intervals.AsList();
+  if (items.empty()) intervals.Fail("expected a non-empty list of maneuvering intervals");
+  double expected_start = t0;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    YamlMap interval_map(items[k], {"start", "end", "heading", "speed"});
+    const YamlValue start_value = interval_map.Required("start");
+    const double start = start_value.AsNumber();
+    if (std::abs(start - expected_start) > kTimeTolerance) {
+      if (k == 0) {
+        start_value.Fail("the first interval must start at t0 = " + Fmt(t0) + ", got " +
+                         Fmt(start));
+      }
+      start_value.Fail(std::string(start > expected_start ? "gap" : "overlap") +
+                       ": this interval starts at " + Fmt(start) +
+                       " but the previous one ends at " + Fmt(expected_start) +
+                       " (intervals must be an exact cover of (t0, tf])");
+    }
+    const YamlValue end_value = interval_map.Required("end");
+    const double end = end_value.AsNumber();
+    if (!(end - expected_start > kTimeTolerance)) {
+      end_value.Fail("must be greater than start = " + Fmt(start) + ", got " + Fmt(end));
+    }
+    const bool last = k + 1 == items.size();
+    if (!last && end > tf + kTimeTolerance) {
+      end_value.Fail("ends after tf = " + Fmt(tf) + ", got " + Fmt(end));
+    }
+    if (last && std::abs(end - tf) > kTimeTolerance) {
+      end_value.Fail("the last interval must end at tf = " + Fmt(tf) + ", got " + Fmt(end));
+    }
+    ManeuverInterval interval;
+    // Snap to the neighbours so the cover is exact in floating point, not just within 1e-9.
+    interval.start = expected_start;
+    interval.end = last ? tf : end;
+    interval.heading = ReadDistribution(interval_map.Required("heading"), Quantity::kHeading);
+    interval.speed = ReadDistribution(interval_map.Required("speed"), Quantity::kSpeed);
+    interval_map.Finish();
+    target.intervals.push_back(interval);
+    expected_start = interval.end;
+  }
+  map.Finish();
+  return target;
+}
+
+VehicleDynamics ReadDynamics(const YamlValue& value) {
+  YamlMap map = YamlMap::AnyKeys(value);  // keys depend on `model`
+  const std::string model =
+      Choice(map.Required("model"), {"single_integrator", "double_integrator", "lti"});
+  VehicleDynamics dynamics;
+  if (model == "single_integrator") {
+    map.Restrict({"model", "max_speed"}, "for model: single_integrator");
+    dynamics = VehicleDynamics::SingleIntegrator(Positive(map.Required("max_speed")));
+  } else if (model == "double_integrator") {
+    map.Restrict({"model", "max_accel", "damping"}, "for model: double_integrator");
+    const double max_accel = Positive(map.Required("max_accel"));
+    const double damping = NonNegative(map.Required("damping"));
+    dynamics = VehicleDynamics::DoubleIntegrator(max_accel, damping);
+  } else {
+    map.Restrict({"model", "A", "B"}, "for model: lti");
+    const YamlValue a_value = map.Required("A");
+    if (!a_value.IsList() || a_value.Raw().size() < 2) {
+      a_value.Fail(
+          "expected a square nx x nx matrix with nx >= 2 (a list of nx lists of nx "
+          "numbers), got " +
+          a_value.Describe());
+    }
+    const int nx = static_cast<int>(a_value.Raw().size());
+    Eigen::MatrixXd a = a_value.AsMatrix(nx, nx);
+    Eigen::MatrixXd b = map.Required("B").AsMatrix(nx, 2);
+    dynamics = VehicleDynamics::General(std::move(a), std::move(b));
+  }
+  map.Finish();
+  return dynamics;
+}
+
+// An explicit start already accepted, kept to reject later ones whose hulls would overlap.
+struct PlacedHull {
+  Eigen::Vector2d position;
+  double radius;
+  std::string path;
+};
+
+void CheckExplicitPosition(const YamlValue& value, const Eigen::Vector2d& p, double hull,
+                           const Region& region, const std::vector<PlacedHull>& placed) {
+  if (!region.Contains(p)) {
+    value.Fail("position " + Point(p) + " is outside the region x in [" + Fmt(region.x_min) + ", " +
+               Fmt(region.x_max) + "], y in [" + Fmt(region.y_min) + ", " + Fmt(region.y_max) +
+               "]");
+  }
+  // Box2D would push a hull that crosses a wall or another hull at the first step, so the
+  // start would not be the one asked for.
+  if (p.x() - hull < region.x_min || p.x() + hull > region.x_max || p.y() - hull < region.y_min ||
+      p.y() + hull > region.y_max) {
+    value.Fail("the hull (radius " + Fmt(hull) + ") at " + Point(p) +
+               " crosses the region's boundary; keep it at least hull_radius inside");
+  }
+  for (const auto& other : placed) {
+    if ((p - other.position).norm() < hull + other.radius) {
+      value.Fail("the hull at " + Point(p) + " overlaps the hull at " + Point(other.position) +
+                 " (" + other.path + ")");
+    }
+  }
+}
+
+std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region) {
+  const auto groups = value.AsList();
+  if (groups.empty()) value.Fail("expected a non-empty list of sensor groups");
+  std::vector<SensorSpec> sensors;
+  std::vector<PlacedHull> placed;
+  for (const auto& group : groups) {
+    YamlMap map(group, {"count", "fov_radius", "hull_radius", "dynamics", "initial_positions"});
+    const YamlValue count_value = map.Required("count");
+    const std::uint64_t count = count_value.AsUnsigned();
+    if (count < 1) count_value.Fail("must be at least 1, got 0");
+    if (count > kMaxSensorsPerGroup) {
+      count_value.Fail("must be at most " + std::to_string(kMaxSensorsPerGroup) + ", got " +
+                       std::to_string(count));
+    }
+    SensorSpec spec;
+    spec.fov_radius = Positive(map.Required("fov_radius"));
+    if (const auto hull = map.Optional("hull_radius")) spec.hull_radius = Positive(*hull);
+    spec.dynamics = ReadDynamics(map.Required("dynamics"));
+
+    const YamlValue positions = map.Required("initial_positions");
+    const std::string expected = "expected the string 'uniform' or a list of " +
+                                 std::to_string(count) + " [x, y] positions (one per vehicle)";
+    if (positions.IsScalar()) {
+      if (positions.AsString() != "uniform")
+        positions.Fail(expected + ", got " + positions.Describe());
+      for (std::uint64_t i = 0; i < count; ++i) sensors.push_back(spec);
+    } else if (positions.IsList()) {
+      const auto items = positions.AsList(
+          count, "[x, y] positions (one per vehicle, count = " + std::to_string(count) + ")");
+      for (const auto& item : items) {
+        const Eigen::Vector2d p = item.AsVector2();
+        CheckExplicitPosition(item, p, spec.hull_radius, region, placed);
+        placed.push_back(PlacedHull{p, spec.hull_radius, item.Path()});
+        SensorSpec vehicle = spec;
+        vehicle.initial_position = p;
+        sensors.push_back(vehicle);
+      }
+    } else {
+      positions.Fail(expected + ", got " + positions.Describe());
+    }
+    map.Finish();
+  }
+  return sensors;
+}
+
+PlannerSpec ReadPlanner(const YamlValue& value) {
+  YamlMap map(value, {"name", "params"});
+  PlannerSpec planner;
+  planner.where = value.Where();
+  const YamlValue name = map.Required("name");
+  planner.name = name.AsString();
+  if (planner.name.empty()) name.Fail("expected a planner name, got the empty string");
+  if (const auto params = map.Optional("params")) {
+    YamlMap params_map = YamlMap::AnyKeys(*params);
+    for (const auto& [key, param] : params_map.Entries()) {
+      planner.params.push_back(PlannerParam{key, param.AsScalarText(), param.Where()});
+    }
+  }
+  map.Finish();
+  return planner;
+}
+
+CoverageGridSpec ReadCoverage(const YamlValue& value) {
+  YamlMap map(value, {"cell_size", "margin"});
+  CoverageGridSpec coverage;
+  if (const auto cell = map.Optional("cell_size")) coverage.cell_size = Positive(*cell);
+  if (const auto margin = map.Optional("margin")) coverage.margin = NonNegative(*margin);
+  map.Finish();
+  return coverage;
+}
+
+}  // namespace
+
+Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name) {
+  const YamlValue document = ParseYamlDocument(yaml_text, name);
+  YamlMap root(document, {"name", "description", "seed", "region", "horizon", "time_step", "target",
+                          "sensors", "planner", "coverage"});
+  Scenario scenario;
+  scenario.source_file = name;
+  const YamlValue name_value = root.Required("name");
+  scenario.name = name_value.AsString();
+  if (scenario.name.empty()) name_value.Fail("expected a scenario name, got the empty string");
+  if (const auto description = root.Optional("description")) {
+    scenario.description = description->AsString();
+  }
+  scenario.seed = root.Required("seed").AsUnsigned();
+  scenario.region = ReadRegion(root.Required("region"));
+  ReadHorizon(root.Required("horizon"), scenario);
+  ReadTimeStep(root.Required("time_step"), scenario);
+  scenario.target = ReadTarget(root.Required("target"), scenario.t0, scenario.tf);
+  scenario.sensors = ReadSensors(root.Required("sensors"), scenario.region);
+  scenario.planner = ReadPlanner(root.Required("planner"));
+  if (const auto coverage = root.Optional("coverage")) {
+    scenario.coverage = ReadCoverage(*coverage);
+  }
+  root.Finish();
+  return scenario;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw ScenarioError(SourceLocation{path, 0, 0}, "",
+                        std::string("cannot open the scenario file: ") +
+                            (error != 0 ? std::strerror(error) : "unknown error"));
+  }
+  std::string text;
+  std::array<char, 1 << 16> buffer{};
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) {
+    // e.g. a directory: opening succeeds on Linux, reading fails with EISDIR.
+    const int error = errno;
+    throw ScenarioError(SourceLocation{path, 0, 0}, "",
+                        std::string("cannot read the scenario file: ") +
+                            (error != 0 ? std::strerror(error) : "unknown error"));
+  }
+  return LoadScenarioText(text, path);
+}
+
+}  // namespace trackcover::sim

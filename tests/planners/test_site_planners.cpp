@@ -1,0 +1,176 @@
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <numeric>
+#include <sstream>
+
+#include "../../planners/src/assignment.hpp"
+#include "../../planners/src/grid_planner.hpp"
+#include "../../planners/src/random_planner.hpp"
+#include "../../planners/src/site_planner.hpp"
+#include "support/scripted_planner.hpp"
+#include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/mission.hpp"
+#include "trackcover/sim/random.hpp"
+#include "trackcover/sim/scenario_loader.hpp"
+
+using namespace trackcover;
+
+TEST_CASE("minimum-cost assignment equals brute force over all permutations", "[assignment]") {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 1 + trial % 7;
+    Eigen::MatrixXd cost(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) cost(i, j) = std::floor(10.0 * sim::UniformOpen01(rng));
+    }
+    const std::vector<int> assignment = planners::MinCostAssignment(cost);
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) total += cost(i, assignment[i]);
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    double best = 1e300;
+    do {
+      double c = 0.0;
+      for (int i = 0; i < n; ++i) c += cost(i, perm[i]);
+      best = std::min(best, c);
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    CHECK(total == best);
+    std::vector<int> sorted = assignment;
+    std::sort(sorted.begin(), sorted.end());
+    CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+  }
+}
+
+TEST_CASE("grid sites are n distinct cell centres inside the region", "[grid]") {
+  const sim::Region region{0.0, 600.0, -150.0, 300.0};
+  for (int n : {1, 9, 20, 37}) {
+    const auto sites = planners::GridSites(region, n);
+    REQUIRE(static_cast<int>(sites.size()) == n);
+    for (const auto& s : sites) CHECK(region.Contains(s));
+    for (std::size_t a = 0; a < sites.size(); ++a) {
+      for (std::size_t b = a + 1; b < sites.size(); ++b) CHECK((sites[a] - sites[b]).norm() > 1.0);
+    }
+  }
+  // n = 20 on 600 x 450 m: 6 columns x 4 rows of 100 x 112.5 m cells, the last row holding 2.
+  const auto sites = planners::GridSites(region, 20);
+  CHECK(sites[0].x() == Approx(50.0));
+  CHECK(sites[0].y() == Approx(-150.0 + 56.25));
+  CHECK(sites[19].y() == Approx(-150.0 + 3.5 * 112.5));
+  CHECK(sites[18].x() + sites[19].x() == Approx(600.0));  // the partial row is centred
+}
+
+TEST_CASE("random sites are seeded, inside the region and FoV-separated", "[random]") {
+  const sim::Region region{0.0, 600.0, -150.0, 300.0};
+  const auto a = planners::RandomSites(region, 20, 1, 10.0);
+  CHECK(a == planners::RandomSites(region, 20, 1, 10.0));
+  CHECK(a != planners::RandomSites(region, 20, 2, 10.0));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(region.Contains(a[i]));
+    for (std::size_t j = i + 1; j < a.size(); ++j) CHECK((a[i] - a[j]).norm() >= 10.0);
+  }
+}
+
+namespace {
+// Runs a site planner in the world and returns the final distance of each vehicle to its site.
+std::vector<double> FinalSiteErrors(const sim::Scenario& scenario, planners::SitePlanner& planner,
+                                    double* max_control) {
+  const sim::MissionRecord record = sim::RunMission(scenario, planner, scenario.seed);
+  std::vector<double> errors;
+  for (int i = 0; i < scenario.NumSensors(); ++i) {
+    errors.push_back(
+        (record.vehicle_states.back()[i].head<2>() - planner.AssignedSites()[i]).norm());
+  }
+  *max_control = 0.0;
+  for (const auto& step : record.controls) {
+    for (const auto& u : step) *max_control = std::max(*max_control, u.cwiseAbs().maxCoeff());
+  }
+  return errors;
+}
+}  // namespace
+
+TEST_CASE("site planners drive every vehicle onto its site within the bounds", "[grid]") {
+  sim::Scenario scenario = testing::SmallScenario(6);
+  scenario.seed = 3;
+  SECTION("single integrator") {
+    planners::SitePlanner planner(
+        "grid",
+        [](const sim::Scenario& s, const auto&) { return planners::GridSites(s.region, 6); }, 1e-3);
+    double max_control = 0.0;
+    for (double e : FinalSiteErrors(scenario, planner, &max_control)) CHECK(e < 1e-6);
+    CHECK(max_control <= 1.0);
+  }
+  SECTION("double integrator") {
+    for (auto& sensor : scenario.sensors) {
+      sensor.dynamics = sim::VehicleDynamics::DoubleIntegrator(5.0, 0.2);
+    }
+    scenario.tf = 30.0;
+    scenario.target.intervals.back().end = 30.0;
+    planners::SitePlanner planner(
+        "grid",
+        [](const sim::Scenario& s, const auto&) { return planners::GridSites(s.region, 6); }, 1e-3);
+    double max_control = 0.0;
+    for (double e : FinalSiteErrors(scenario, planner, &max_control)) CHECK(e < 0.05);
+    CHECK(max_control <= 1.0);
+  }
+}
+
+TEST_CASE("site planners assign sites by minimum total travel", "[grid]") {
+  sim::Scenario scenario = testing::SmallScenario(2);
+  scenario.sensors[0].initial_position = Eigen::Vector2d(90.0, 25.0);
+  scenario.sensors[1].initial_position = Eigen::Vector2d(10.0, 25.0);
+  planners::SitePlanner planner(
+      "grid", [](const sim::Scenario& s, const auto&) { return planners::GridSites(s.region, 2); },
+      1e-3);
+  const auto starts = sim::InitialPositions(scenario, 1);
+  std::vector<Eigen::VectorXd> states;
+  for (const auto& p : starts) states.push_back(p);
+  planner.Setup(scenario, states);
+  CHECK(planner.AssignedSites()[0].x() == Approx(75.0));  // the right-hand site
+  CHECK(planner.AssignedSites()[1].x() == Approx(25.0));
+}
+
+namespace {
+// FNV-1a over the bytes of every double in the record: a golden fingerprint of a mission.
+std::uint64_t Fingerprint(const sim::MissionRecord& record) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  auto mix = [&](double value) {
+    unsigned char bytes[sizeof(double)];
+    std::memcpy(bytes, &value, sizeof value);
+    for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
+  };
+  for (const auto& step : record.vehicle_states) {
+    for (const auto& s : step) {
+      for (double v : s) mix(v);
+    }
+  }
+  for (const auto& step : record.target_positions) {
+    for (const auto& x : step) mix(x.x()), mix(x.y());
+  }
+  for (const auto& e : record.detections) mix(e.time), mix(e.sensor);
+  for (const auto& e : record.contacts) mix(e.time), mix(e.vehicle), mix(e.other);
+  return hash;
+}
+}  // namespace
+
+TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint", "[determinism]") {
+  sim::Scenario scenario =
+      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  for (const char* name : {"grid", "random"}) {
+    scenario.planner.name = name;
+    scenario.planner.params.clear();
+    auto first = registry.Create(scenario);
+    auto second = registry.Create(scenario);
+    sim::MissionOptions options;
+    options.num_targets = 4;
+    const auto a = sim::RunMission(scenario, *first, 1234, options);
+    const auto b = sim::RunMission(scenario, *second, 1234, options);
+    CHECK(Fingerprint(a) == Fingerprint(b));
+    const auto c = sim::RunMission(scenario, *second, 1235, options);
+    CHECK(Fingerprint(a) != Fingerprint(c));
+    UNSCOPED_INFO(name << " fingerprint " << Fingerprint(a));
+    // Golden value recorded from this build; a change means the mission is no longer the same.
+    if (std::string(name) == "grid") CHECK(Fingerprint(a) == 10004999335562316522ULL);
+  }
+}

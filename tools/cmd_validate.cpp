@@ -1,0 +1,88 @@
+// `trackcover validate FILE`: load and check a scenario (planner and parameters included) and
+// print a one-screen summary.
+#include <cstdio>
+#include <numbers>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "trackcover/planners/registry.hpp"
+
+namespace trackcover::tools {
+namespace {
+
+std::string Pdf(const sim::ScalarDistribution& d, double scale, const char* unit) {
+  char text[160];
+  if (d.kind == sim::DistributionKind::kUniform) {
+    std::snprintf(text, sizeof text, "U(%.4g, %.4g) %s", d.low * scale, d.high * scale, unit);
+  } else {
+    std::snprintf(text, sizeof text, "TN(mean %.4g, sd %.4g; [%.4g, %.4g]) %s", d.mean * scale,
+                  d.sd * scale, d.low * scale, d.high * scale, unit);
+  }
+  return text;
+}
+
+void PrintSummary(const sim::Scenario& s, const planners::PlannerEntry& planner,
+                  const planners::ParamValues& params) {
+  std::printf("scenario   %s  (%s)\n", s.name.c_str(), s.source_file.c_str());
+  if (!s.description.empty()) std::printf("             %s\n", s.description.c_str());
+  std::printf("region     x [%g, %g] m, y [%g, %g] m\n", s.region.x_min, s.region.x_max,
+              s.region.y_min, s.region.y_max);
+  std::printf("horizon    (%g, %g] s, time step %g s, %d steps, seed %llu\n", s.t0, s.tf,
+              s.time_step, s.NumSteps(), static_cast<unsigned long long>(s.seed));
+  const auto& mu = s.target.initial_mean;
+  const auto& cov = s.target.initial_covariance;
+  std::printf("target     x1 ~ N([%g, %g], [[%g, %g], [%g, %g]]), %zu intervals\n", mu.x(), mu.y(),
+              cov(0, 0), cov(0, 1), cov(1, 0), cov(1, 1), s.target.intervals.size());
+  const double deg = 180.0 / std::numbers::pi;
+  for (std::size_t j = 0; j < s.target.intervals.size(); ++j) {
+    const sim::ManeuverInterval& in = s.target.intervals[j];
+    std::printf("  j=%-3zu (%g, %g] s  heading %-34s speed %s\n", j + 1, in.start, in.end,
+                Pdf(in.heading, deg, "deg").c_str(), Pdf(in.speed, 1.0, "m/s").c_str());
+  }
+  int explicit_starts = 0;
+  for (const sim::SensorSpec& sensor : s.sensors)
+    explicit_starts += sensor.initial_position ? 1 : 0;
+  std::printf("sensors    n = %d (%d explicit starts, %d drawn uniformly from the seed)\n",
+              s.NumSensors(), explicit_starts, s.NumSensors() - explicit_starts);
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    const sim::SensorSpec& sensor = s.sensors[i];
+    // Consecutive identical sensors are shown once as a range.
+    std::size_t last = i;
+    while (last + 1 < s.sensors.size() && s.sensors[last + 1].fov_radius == sensor.fov_radius &&
+           s.sensors[last + 1].hull_radius == sensor.hull_radius &&
+           s.sensors[last + 1].dynamics.kind == sensor.dynamics.kind &&
+           s.sensors[last + 1].dynamics.a == sensor.dynamics.a &&
+           s.sensors[last + 1].dynamics.b == sensor.dynamics.b) {
+      ++last;
+    }
+    std::printf("  %zu..%zu  fov r = %g m, hull %g m, %s (state dim %d)\n", i, last,
+                sensor.fov_radius, sensor.hull_radius, sim::ToString(sensor.dynamics.kind).c_str(),
+                sensor.dynamics.StateDim());
+    i = last;
+  }
+  std::printf("planner    %s: %s\n", planner.name.c_str(), planner.summary.c_str());
+  for (const auto& [key, value] : params.All())
+    std::printf("  %s = %s\n", key.c_str(), value.c_str());
+  std::printf("ok\n");
+}
+
+}  // namespace
+
+void AddValidateCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Load and check a scenario file, print a summary");
+  auto file = std::make_shared<std::string>();
+  auto overrides = std::make_shared<ScenarioOverrides>();
+  cmd->add_option("FILE", *file, "scenario YAML file")->required();
+  cmd->add_option("--planner", overrides->planner, "check with this planner instead");
+  cmd->add_option("--param", overrides->params, "planner parameter KEY=VALUE (repeatable)");
+  cmd->callback([file, overrides] {
+    const sim::Scenario scenario = LoadScenarioWithOverrides(*file, *overrides);
+    const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+    registry.Create(scenario);  // name and parameters are part of a valid scenario
+    const planners::PlannerEntry& entry = *registry.Find(scenario.planner.name);
+    PrintSummary(scenario, entry,
+                 planners::ValidateParams(entry.name, entry.params, scenario.planner.params));
+  });
+}
+
+}  // namespace trackcover::tools

@@ -29,6 +29,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(planners)
 add_subdirectory(tools)
 

@@ -4,6 +4,7 @@
 #include <box2d/box2d.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/random.hpp"
@@ -17,11 +18,20 @@ constexpr double kDt = 0.1;
 constexpr double kMaxSpeed = 1.5;  // m/s: 0.21 m per step, one Box2D step per world step
 
 // n vehicles on a jittered lattice with 10 m spacing, so density is the same for every n.
+// Each flies a circle of radius kMaxSpeed / kTurnRate (about 3 m) with its own phase: the
+// vehicles keep moving without piling up against the walls, as in a mission.
 struct Layout {
   sim::Scenario scenario;
   std::vector<Eigen::Vector2d> starts;
-  std::vector<Eigen::Vector2d> controls;
+  std::vector<double> phases;
 };
+
+constexpr double kTurnRate = 0.5;  // rad/s
+
+Eigen::Vector2d ControlAt(double phase, long step) {
+  const double angle = phase + kTurnRate * kDt * static_cast<double>(step);
+  return {std::cos(angle), std::sin(angle)};
+}
 
 Layout MakeLayout(int n) {
   Layout layout;
@@ -48,23 +58,24 @@ Layout MakeLayout(int n) {
     s.sensors.push_back(sensor);
     layout.starts.emplace_back((i % side + 0.3 + 0.4 * sim::UniformOpen01(rng)) * 10.0,
                                (i / side + 0.3 + 0.4 * sim::UniformOpen01(rng)) * 10.0);
-    layout.controls.emplace_back(2.0 * sim::UniformOpen01(rng) - 1.0,
-                                 2.0 * sim::UniformOpen01(rng) - 1.0);
+    layout.phases.push_back(2.0 * std::numbers::pi * sim::UniformOpen01(rng));
   }
   return layout;
 }
 
-class FixedControls : public sim::Planner {
+class CirclingPlanner : public sim::Planner {
  public:
-  explicit FixedControls(std::vector<Eigen::Vector2d> u) : u_(std::move(u)) {}
-  std::string Name() const override { return "fixed"; }
+  explicit CirclingPlanner(std::vector<double> phases) : phases_(std::move(phases)) {}
+  std::string Name() const override { return "circling"; }
   void Setup(const sim::Scenario&, std::span<const Eigen::VectorXd>) override {}
-  void Act(const sim::Observation&, std::span<Eigen::Vector2d> controls) override {
-    for (std::size_t i = 0; i < controls.size(); ++i) controls[i] = u_[i];
+  void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override {
+    for (std::size_t i = 0; i < controls.size(); ++i) {
+      controls[i] = ControlAt(phases_[i], observation.step);
+    }
   }
 
  private:
-  std::vector<Eigen::Vector2d> u_;
+  std::vector<double> phases_;
 };
 
 void BM_BareBox2D(benchmark::State& state) {
@@ -95,12 +106,14 @@ void BM_BareBox2D(benchmark::State& state) {
     body->CreateFixture(&circle, 1.0f);
     bodies.push_back(body);
   }
+  long step = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
-      bodies[i]->SetLinearVelocity(b2Vec2(float(layout.controls[i].x() * kMaxSpeed),
-                                          float(layout.controls[i].y() * kMaxSpeed)));
+      const Eigen::Vector2d u = ControlAt(layout.phases[i], step) * kMaxSpeed;
+      bodies[i]->SetLinearVelocity(b2Vec2(float(u.x()), float(u.y())));
     }
     world.Step(float(kDt), 8, 3);
+    ++step;
   }
   state.counters["steps_per_s"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
@@ -114,7 +127,7 @@ void BM_WorldStep(benchmark::State& state) {
   track.headings = {0.0};
   track.speeds = {0.0};
   sim::World world(layout.scenario, layout.starts, {track});
-  FixedControls planner(layout.controls);
+  CirclingPlanner planner(layout.phases);
   for (auto _ : state) world.Step(planner);
   state.counters["steps_per_s"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);

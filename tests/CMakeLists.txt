@@ -22,3 +22,15 @@ target_compile_definitions(test_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJEC
 catch_discover_tests(test_planners)
 
 add_subdirectory(cli)
+
+add_executable(test_render
+  render/test_scene_building.cpp
+  render/test_offscreen_renderer.cpp
+  render/test_video.cpp
+)
+target_link_libraries(test_render PRIVATE trackcover::render Catch2::Catch2WithMain
+                                          trackcover_warnings)
+# White-box: the anti-aliasing geometry (render/src/tessellate.hpp) is tested directly.
+target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${PROJECT_SOURCE_DIR}/render/src)
+catch_discover_tests(test_render)

@@ -423,7 +423,7 @@ TEST_CASE("loader: out-of-range values", "[scenario_loader]") {
   }
 }
 
-TEST_CASE("loader: maneuvering intervals must cover (t0, tf] exactly", "[scenario_loader]") {
+TEST_CASE("loader: maneuvering intervals must cover the horizon exactly", "[scenario_loader]") {
   SECTION("gap") {
     CheckEdit("- start: 10", "- start: 12", 15, "12", "target.intervals[1].start",
               "gap: this interval starts at 12 but the previous one ends at 10");

@@ -1,0 +1,55 @@
+#pragma once
+// One instant of a mission as the renderer sees it: plain positions and flags picked out of a
+// MissionRecord. Pure, so frames are testable without GL.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trackcover/render/density_grid.hpp"
+#include "trackcover/sim/mission.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::render {
+
+struct VehicleView {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double fov_radius = 1.0;
+  bool detecting = false;                   // a detection event of this vehicle at this step
+  std::vector<Eigen::Vector2d> trail;       // positions so far, oldest first, ending here
+  std::vector<Eigen::Vector2d> planned;     // where it still means to go; empty if unknown
+};
+
+struct TargetView {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> track;  // positions so far, oldest first, ending here
+};
+
+struct FrameState {
+  std::string scenario;
+  std::string planner;
+  double time = 0.0;
+  int step = 0;
+  sim::Region region;
+  std::optional<DensityGrid> density;  // the target position's pdf at `time`
+  std::vector<VehicleView> vehicles;
+  std::vector<TargetView> targets;
+  std::vector<Eigen::Vector2d> detections;  // target positions at detection events so far
+  std::vector<Eigen::Vector2d> contacts;    // vehicle positions at contact events so far
+  int detections_so_far = 0;
+};
+
+// What a record does not hold: the planner's intended paths (Planner::PlannedPath after the
+// mission) and the pdf at this frame's time.
+struct FrameExtras {
+  // [i]: a path with K + 1 points is indexed by step and only its future part is shown; any
+  // other length is shown whole.
+  std::vector<std::vector<Eigen::Vector2d>> planned_paths;
+  std::optional<DensityGrid> density;
+};
+
+// The state after `step` world steps (0..K, clamped).
+FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecord& record,
+                          int step, FrameExtras extras = {});
+
+}  // namespace trackcover::render

@@ -1,0 +1,107 @@
+#pragma once
+// Track coverage by geometric transversals (section III of the paper): the detection
+// probability P_d(i, j, t) of eq. 13-14, the objective J and its exact gradient.
+//
+// Two evaluators share one belief: CoverageModel::ExactPd is the reference (the heading/velocity
+// cone integral of eq. 14 over the belief grid); FastCoverage precomputes the time-marginal
+// density of X(t) at chosen times and integrates it over each disk, for planners that evaluate
+// J thousands of times. docs/coverage.md gives the formulation and the measured agreement.
+//
+// All methods are const and thread-safe; both classes are cheap to copy (shared immutable data).
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "trackcover/sim/belief.hpp"
+#include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_model.hpp"
+
+namespace trackcover::sim {
+
+// positions[k][i] = s_i(t_k): K time rows of n sensor positions.
+using NetworkPositions = std::vector<std::vector<Eigen::Vector2d>>;
+
+struct CoverageSettings {
+  double cell_size = 1.0;  // m, belief grid spacing
+  double margin = 60.0;    // m added around the region on every side
+  // Exact path: target spacing (m) of the quadrature nodes over segment origins x_j, and Gauss
+  // nodes per smooth piece of the heading integral. 0 spacing: chosen from the belief.
+  double exact_node_spacing = 0.0;
+  int cone_nodes = 6;
+  // Fast path: time marginals are convolved on a grid this many times coarser (1 or 2) and
+  // interpolated back to the belief grid; 0 chooses 2 when x1's smallest standard deviation
+  // spans at least 1.5 coarse cells (the beliefs are then band-limited for the coarse grid).
+  int fast_coarsening = 0;
+
+  // scenario.coverage where set; otherwise cell = min(r_min / 5, sigma_min / 3) and
+  // margin = max(4 r_max, 10% of the region's longer side).
+  static CoverageSettings FromScenario(const Scenario& scenario);
+};
+
+class CoverageModel {
+ public:
+  // Pushes f_X1 through every interval; throws std::invalid_argument on an unusable model.
+  static CoverageModel Build(const Scenario& scenario);
+  static CoverageModel Build(const TargetModel& target, const Region& region,
+                             const CoverageSettings& settings);
+
+  const TargetModel& Target() const;
+  const CoverageSettings& Settings() const;
+  const GridGeometry& Grid() const;
+  int NumIntervals() const;
+  // f_X at the start t_j of interval j (0-based: Belief(0) is the paper's f_X1).
+  const DensityGrid& Belief(int j) const;
+  const std::vector<BeliefMass>& MassReport() const;
+  double PrecomputeSeconds() const;
+
+  // P_d for a sensor at s with radius r at time t in [T0, Tf] (eq. 14, the probability that
+  // the target is in the disk at t); optional exact gradient dP_d/ds.
+  double ExactPd(double t, const Eigen::Vector2d& s, double r,
+                 Eigen::Vector2d* grad = nullptr) const;
+
+  // J = (1/K) sum_k sum_i P_d(i, t_k) through ExactPd; grad (if given) gets dJ/ds_i(t_k) in
+  // the shape of positions, per_time (if given) sum_i P_d(i, t_k).
+  double ExactObjective(const std::vector<double>& times, const NetworkPositions& positions,
+                        const std::vector<double>& radii, NetworkPositions* grad = nullptr,
+                        std::vector<double>* per_time = nullptr) const;
+
+  // The time-marginal density f_X(t) on the belief grid (heat maps, attractive potentials);
+  // the same computation FastCoverage stores per time.
+  DensityGrid MarginalDensity(double t) const;
+
+  struct Impl;
+
+ private:
+  explicit CoverageModel(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+  friend class FastCoverage;
+};
+
+class FastCoverage {
+ public:
+  // Precomputes f_X(t_k) for every time (within [T0, Tf]) on `threads` threads (0: all cores).
+  FastCoverage(const CoverageModel& model, std::vector<double> times, int threads = 1);
+
+  int NumTimes() const;
+  const std::vector<double>& Times() const;
+
+  // P_d at times[k]: the marginal integrated over the disk with a one-cell linear edge, whose
+  // gradient is exactly that of the value returned.
+  double Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad = nullptr) const;
+
+  // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n; radii has n entries.
+  double Objective(const NetworkPositions& positions, const std::vector<double>& radii,
+                   NetworkPositions* grad = nullptr, std::vector<double>* per_time = nullptr) const;
+
+  DensityGrid Density(int k) const;
+  std::size_t MemoryBytes() const;
+  double PrecomputeSeconds() const;
+
+  struct Data;
+
+ private:
+  std::shared_ptr<const Data> data_;
+};
+
+}  // namespace trackcover::sim

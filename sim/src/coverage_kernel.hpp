@@ -1,0 +1,29 @@
+#pragma once
+// The displacement of one maneuvering interval, tau V [cos T, sin T], as a convolution kernel
+// acting on cubic-spline coefficients: out(y) = E[f(y - tau V u(T))] with f the belief's
+// spline, so pushing a belief forward conserves mass exactly and adds no numerical diffusion.
+#include "coverage_box.hpp"
+#include "trackcover/sim/distribution.hpp"
+
+namespace trackcover::sim::coverage_detail {
+
+// One variable of a product quadrature: nodes and probability weights summing to 1.
+struct ProbabilityNodes {
+  std::vector<double> x;
+  std::vector<double> w;
+};
+
+// Gauss-Legendre nodes on the support weighted by the pdf, renormalised; a point mass (or a
+// zero-width support) gives one node. `n` is the node count for a proper support.
+ProbabilityNodes DistributionNodes(const ScalarDistribution& d, int n);
+
+// Kernel K with out = sum_k K[k] c[. - k] for grid spacing `cell`: the heading/speed product
+// quadrature spaced at most `node_spacing` metres apart in displacement, each node deposited
+// with its four-by-four cubic B-spline weights.
+Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDistribution& speed,
+                               double tau, double cell, double node_spacing);
+
+// Full discrete convolution of coefficients with a kernel (boxes add).
+Box<double> Convolve(const Box<double>& coef, const Box<double>& kernel);
+
+}  // namespace trackcover::sim::coverage_detail

@@ -2,3 +2,15 @@
 add_executable(bench_world bench_world.cpp)
 target_link_libraries(bench_world PRIVATE trackcover::sim trackcover::planners box2d::box2d
                                           benchmark::benchmark trackcover_warnings)
+
+# Rendering: 1280x720 frames built, drawn by OSMesa and read back (docs/render.md).
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE trackcover::render trackcover::sim trackcover::planners
+                                           benchmark::benchmark trackcover_warnings)
+target_compile_definitions(bench_render PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Track coverage: precompute, fast J + gradient, exact P_d, sampling (docs/coverage.md).
+add_executable(bench_coverage bench_coverage.cpp)
+target_link_libraries(bench_coverage PRIVATE trackcover::sim benchmark::benchmark
+                                             trackcover_warnings)
+target_compile_definitions(bench_coverage PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

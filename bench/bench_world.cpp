@@ -139,7 +139,8 @@ void BM_WorldStepGridPlanner(benchmark::State& state) {
     layout.scenario.sensors[i].initial_position = layout.starts[i];
   }
   sim::World world(layout.scenario, layout.starts, {});
-  auto planner = planners::BuiltinPlanners().Create(layout.scenario);
+  const planners::PlanningContext context(layout.scenario);
+  auto planner = planners::BuiltinPlanners().Create(context);
   planner->Setup(layout.scenario, world.state().vehicle_states);
   for (auto _ : state) world.Step(*planner);
   state.counters["steps_per_s"] =

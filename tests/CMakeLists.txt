@@ -14,6 +14,10 @@ catch_discover_tests(test_sim)
 add_executable(test_planners
   planners/test_registry.cpp
   planners/test_site_planners.cpp
+  planners/test_potential.cpp
+  planners/test_greedy.cpp
+  planners/test_baseline_table.cpp
+  planners/test_vim.cpp
 )
 target_link_libraries(test_planners PRIVATE trackcover::planners Catch2::Catch2WithMain
                                             trackcover_warnings)
@@ -34,3 +38,42 @@ target_link_libraries(test_render PRIVATE trackcover::render Catch2::Catch2WithM
 target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/render/src)
 catch_discover_tests(test_render)
+
+add_executable(test_coverage
+  coverage/test_belief.cpp
+  coverage/test_cone_integral.cpp
+  coverage/test_edge_cases.cpp
+  coverage/test_exact_vs_sampling.cpp
+  coverage/test_fast_coverage.cpp
+  coverage/test_gradients.cpp
+)
+target_link_libraries(test_coverage PRIVATE trackcover::sim Catch2::Catch2WithMain
+                                            trackcover_warnings)
+# White-box: the cone integral (sim/src/coverage_cone.hpp) is tested directly.
+target_include_directories(test_coverage PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${PROJECT_SOURCE_DIR}/sim/src)
+target_compile_definitions(test_coverage PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(test_coverage)
+
+# The blank-frame guard, proven against the real failure: libGL linked before libOSMesa.
+find_library(TRACKCOVER_LIBGL GL)
+if(TRACKCOVER_LIBGL)
+  add_executable(render_blank_frame_guard render/blank_frame_guard.cpp)
+  target_link_libraries(render_blank_frame_guard PRIVATE -Wl,--no-as-needed ${TRACKCOVER_LIBGL}
+                                                         trackcover::render trackcover_warnings)
+  add_test(NAME render.blank_frame_guard COMMAND render_blank_frame_guard)
+endif()
+
+# Monte-Carlo evaluation (planners/montecarlo*.hpp): metrics against the coverage library,
+# shared motion against the world with targets, the journal.
+add_executable(test_montecarlo
+  montecarlo/test_metrics.cpp
+  montecarlo/test_shared_motion.cpp
+  montecarlo/test_journal.cpp
+  montecarlo/test_summary.cpp
+)
+target_link_libraries(test_montecarlo PRIVATE trackcover::planners Catch2::Catch2WithMain
+                                              trackcover_warnings)
+target_include_directories(test_montecarlo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_montecarlo PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(test_montecarlo)

@@ -4,7 +4,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "heatmap.hpp"
 #include "progress.hpp"
+#include "render_cli.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/mission_io.hpp"
@@ -18,6 +20,7 @@ void AddRunCommand(CLI::App& app) {
     std::string out;
     int targets = 1;
     bool force = false;
+    VideoRequest video;
   };
   auto options = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Fly one closed-loop mission and write its record");
@@ -32,10 +35,20 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--targets", options->targets, "number of sampled target tracks")
       ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--force", options->force, "allow an output directory that already holds files");
-  cmd->callback([options] {
+  cmd->add_option("--video", options->video.video, "also render the mission to this H.264 MP4");
+  cmd->add_option("--frames", options->video.frames, "also write every frame as PNG into DIR");
+  cmd->add_option("--fps", options->video.fps, "frames per second of --video/--frames (30)");
+  cmd->add_option("--size", options->video.size, "frame size WIDTHxHEIGHT (1280x720)");
+  cmd->callback([options, cmd] {
     const sim::Scenario scenario = LoadScenarioWithOverrides(options->file, options->overrides);
+    options->video.force = options->force;
+    if (!options->video.Wanted() && (cmd->count("--fps") > 0 || cmd->count("--size") > 0)) {
+      throw UsageError("--fps and --size need --video or --frames");
+    }
+    CheckVideoRequest(options->video);  // bad render options exit 2 before the mission
     const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-    std::unique_ptr<sim::Planner> planner = registry.Create(scenario);
+    const planners::PlanningContext context(scenario);
+    std::unique_ptr<sim::Planner> planner = registry.Create(context);
     const std::filesystem::path out =
         options->out.empty()
             ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name +
@@ -59,6 +72,15 @@ void AddRunCommand(CLI::App& app) {
         record.first_detection_time ? (std::to_string(*record.first_detection_time) + " s").c_str()
                                     : "none",
         record.wall_seconds, out.c_str());
+    if (options->video.Wanted()) {
+      const Heatmap heatmap(context.Coverage());
+      RenderMissionVideo(scenario, record, *planner, options->video,
+                         [&heatmap](double t) { return heatmap.At(t); });
+      if (!options->video.video.empty()) std::printf("video -> %s\n", options->video.video.c_str());
+      if (!options->video.frames.empty()) {
+        std::printf("frames -> %s\n", options->video.frames.c_str());
+      }
+    }
   });
 }
 

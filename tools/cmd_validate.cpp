@@ -78,10 +78,9 @@ void AddValidateCommand(CLI::App& app) {
   cmd->callback([file, overrides] {
     const sim::Scenario scenario = LoadScenarioWithOverrides(*file, *overrides);
     const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-    registry.Create(scenario);  // name and parameters are part of a valid scenario
-    const planners::PlannerEntry& entry = *registry.Find(scenario.planner.name);
-    PrintSummary(scenario, entry,
-                 planners::ValidateParams(entry.name, entry.params, scenario.planner.params));
+    // Name and parameters are part of a valid scenario.
+    const planners::ParamValues params = registry.Validate(scenario);
+    PrintSummary(scenario, *registry.Find(scenario.planner.name), params);
   });
 }
 

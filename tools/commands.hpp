@@ -7,5 +7,9 @@ namespace trackcover::tools {
 
 void AddValidateCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddMonteCarloCommand(CLI::App& app);
+void AddPlanCommand(CLI::App& app);
+void AddFigureCommand(CLI::App& app);
+void AddCoverageCommand(CLI::App& app);
 
 }  // namespace trackcover::tools

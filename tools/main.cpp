@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "trackcover/render/video_encoder.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "trackcover 0.1.0");
   trackcover::tools::AddValidateCommand(app);
   trackcover::tools::AddRunCommand(app);
+  trackcover::tools::AddMonteCarloCommand(app);
+  trackcover::tools::AddPlanCommand(app);
+  trackcover::tools::AddFigureCommand(app);
+  trackcover::tools::AddCoverageCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +37,9 @@ int main(int argc, char** argv) {
   } catch (const trackcover::tools::UsageError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const trackcover::render::VideoError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());  // ffmpeg's own words, not an internal bug
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
     return 1;

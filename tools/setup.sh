@@ -32,6 +32,11 @@ case "$mode" in
   main)
     echo "== main job: closed-loop mission on the default scenario"
     build/bin/trackcover run scenarios/paper_fig5.yaml --out out/paper_fig5 --force
+    # The paper reproduction (Section V, Fig. 7-8): every registered planner from 100 random
+    # initial conditions, 5000 sampled tracks each (docs/montecarlo.md).
+    echo "== main job: Monte-Carlo evaluation of every planner (Section V)"
+    build/bin/trackcover montecarlo scenarios/paper_fig5.yaml --planners all \
+      --initial-conditions 100 --targets 5000 --out out/paper_fig5/montecarlo --force
     ;;
   test)
     echo "== test suite"

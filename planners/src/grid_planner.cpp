@@ -29,7 +29,7 @@ PlannerEntry GridPlannerEntry() {
   entry.name = "grid";
   entry.summary = "fixed sites on a uniform grid over the region, reached under the dynamics";
   entry.params = {ControlWeightParam()};
-  entry.make = [](const sim::Scenario&, const ParamValues& values) {
+  entry.make = [](const PlanningContext&, const ParamValues& values) {
     return std::make_unique<SitePlanner>(
         "grid",
         [](const sim::Scenario& scenario, const std::vector<Eigen::Vector2d>&) {

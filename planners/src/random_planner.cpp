@@ -42,7 +42,8 @@ PlannerEntry RandomPlannerEntry() {
        {"fov", "none"},
        "fov: sites keep the FoV-separation constraint ||s_i - s_l|| >= r_i + r_l; none: pure "
        "uniform"}};
-  entry.make = [](const sim::Scenario& scenario, const ParamValues& values) {
+  entry.make = [](const PlanningContext& context, const ParamValues& values) {
+    const sim::Scenario& scenario = context.scenario();
     double max_fov = 0.0;
     for (const sim::SensorSpec& s : scenario.sensors) max_fov = std::max(max_fov, s.fov_radius);
     const double min_distance = values.Choice("separation") == "fov" ? 2.0 * max_fov : 0.0;

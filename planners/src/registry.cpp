@@ -2,8 +2,12 @@
 
 #include <stdexcept>
 
+#include "direct_planner.hpp"
+#include "greedy_planner.hpp"
 #include "grid_planner.hpp"
+#include "potential_planner.hpp"
 #include "random_planner.hpp"
+#include "vim_planner.hpp"
 
 namespace trackcover::planners {
 
@@ -27,7 +31,7 @@ std::vector<std::string> PlannerRegistry::Names() const {
   return names;
 }
 
-std::unique_ptr<sim::Planner> PlannerRegistry::Create(const sim::Scenario& scenario) const {
+ParamValues PlannerRegistry::Validate(const sim::Scenario& scenario) const {
   const PlannerEntry* entry = Find(scenario.planner.name);
   if (entry == nullptr) {
     std::string known;
@@ -36,14 +40,22 @@ std::unique_ptr<sim::Planner> PlannerRegistry::Create(const sim::Scenario& scena
         scenario.planner.where, "planner.name",
         "unknown planner '" + scenario.planner.name + "'; expected one of: " + known);
   }
-  const ParamValues values = ValidateParams(entry->name, entry->params, scenario.planner.params);
-  return entry->make(scenario, values);
+  return ValidateParams(entry->name, entry->params, scenario.planner.params);
+}
+
+std::unique_ptr<sim::Planner> PlannerRegistry::Create(const PlanningContext& context) const {
+  const ParamValues values = Validate(context.scenario());
+  return Find(context.scenario().planner.name)->make(context, values);
 }
 
 PlannerRegistry BuiltinPlanners() {
   PlannerRegistry registry;
   registry.Add(GridPlannerEntry());
   registry.Add(RandomPlannerEntry());
+  registry.Add(PotentialPlannerEntry());
+  registry.Add(GreedyPlannerEntry());
+  registry.Add(VimPlannerEntry());
+  registry.Add(DirectPlannerEntry());
   return registry;
 }
 

@@ -5,8 +5,7 @@
 
 namespace trackcover::planners {
 
-SiteTracker::SiteTracker(const sim::DiscreteDynamics& dynamics, double control_weight)
-    : dynamics_(dynamics) {
+Eigen::MatrixXd DiscreteLqrGain(const sim::DiscreteDynamics& dynamics, double control_weight) {
   const Eigen::MatrixXd& a = dynamics.ad;
   const Eigen::MatrixXd& b = dynamics.bd;
   const int nx = static_cast<int>(a.rows());
@@ -24,10 +23,15 @@ SiteTracker::SiteTracker(const sim::DiscreteDynamics& dynamics, double control_w
     if (change <= 1e-12 * (1.0 + p.norm())) break;
   }
   const Eigen::MatrixXd btp = b.transpose() * p;
-  gain_ = (r + btp * b).ldlt().solve(btp * a);
-  if (!gain_.allFinite()) throw std::runtime_error("site tracker: LQR gain is not finite");
-  state_ref_ = Eigen::VectorXd::Zero(nx);
+  Eigen::MatrixXd gain = (r + btp * b).ldlt().solve(btp * a);
+  if (!gain.allFinite()) throw std::runtime_error("LQR gain is not finite");
+  return gain;
 }
+
+SiteTracker::SiteTracker(const sim::DiscreteDynamics& dynamics, double control_weight)
+    : dynamics_(dynamics),
+      gain_(DiscreteLqrGain(dynamics, control_weight)),
+      state_ref_(Eigen::VectorXd::Zero(dynamics.ad.rows())) {}
 
 void SiteTracker::SetSite(const Eigen::Vector2d& site) {
   // Equilibrium (s*, u*) with position(s*) = site and s* = Ad s* + Bd u*, in least squares

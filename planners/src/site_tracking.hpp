@@ -8,6 +8,10 @@
 
 namespace trackcover::planners {
 
+// Stationary discrete LQR gain K (2 x nx) for cost sum |pos|^2 + 0.01 |other states|^2 +
+// control_weight |u|^2, so u = -K (s - s_ref) regulates s to s_ref.
+Eigen::MatrixXd DiscreteLqrGain(const sim::DiscreteDynamics& dynamics, double control_weight);
+
 class SiteTracker {
  public:
   // control_weight: R / Q_position of the LQR cost; smaller is more aggressive.

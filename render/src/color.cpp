@@ -14,9 +14,9 @@ Rgba Over(const Rgba& top, const Rgba& bottom) {
 
 Rgba HeatColor(double fraction) {
   // Inferno sampled at 0, 0.1, .., 1; linear between samples keeps the luma increasing.
-  static constexpr std::array<std::uint32_t, 11> kStops = {
-      0x000004, 0x160b39, 0x420a68, 0x6a176e, 0x932667, 0xbc3754,
-      0xdd513a, 0xf37819, 0xfca50a, 0xf6d746, 0xfcffa4};
+  static constexpr std::array<std::uint32_t, 11> kStops = {0x000004, 0x160b39, 0x420a68, 0x6a176e,
+                                                           0x932667, 0xbc3754, 0xdd513a, 0xf37819,
+                                                           0xfca50a, 0xf6d746, 0xfcffa4};
   const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0) * 10.0;
   const int i = std::min(static_cast<int>(f), 9);
   const float w = static_cast<float>(f - i);

@@ -23,8 +23,8 @@ struct TrajectoriesLayout {
   float scale = 1.0f;
 };
 
-TrajectoriesLayout LayOutTrajectories(int count, const sim::Region& region, int width,
-                                      int height, bool color_bar, const MapStyle& style,
+TrajectoriesLayout LayOutTrajectories(int count, const sim::Region& region, int width, int height,
+                                      bool color_bar, const MapStyle& style,
                                       const LegendOptions& legend_options) {
   TrajectoriesLayout layout;
   const float s = TrajectoriesScale(width, count);
@@ -58,7 +58,7 @@ int SuggestedTrajectoriesHeight(int width, int panels, const sim::Region& region
   const int n = std::max(panels, 1);
   const double s = TrajectoriesScale(width, n);
   const double aspect = region.Height() / std::max(region.Width(), 1e-9);
-  const double legend = 2 * 14 * 1.75 + 14 * 0.8;  // LegendHeight, two rows, at scale 1
+  const double legend = 2 * 14 * 1.75 + 14 * 0.8;    // LegendHeight, two rows, at scale 1
   const double fixed_h = 92 + 64 + 12 + legend + 4;  // LayOutTrajectories' vertical margins
   const double fixed_w = 84 + 120 + 84.0 * (n - 1);  // and horizontal ones
   const int h = static_cast<int>(std::lround(s * fixed_h + aspect * (width - s * fixed_w) / n));
@@ -75,7 +75,10 @@ Scene BuildTrajectoriesFigure(const std::vector<FrameState>& panels, const std::
   legend_options.columns = 4;
   legend_options.planned_paths = false;
   for (const FrameState& f : panels) {
-    for (const VehicleView& v : f.vehicles) legend_options.planned_paths |= !v.planned.empty();
+    for (const VehicleView& v : f.vehicles) {
+      legend_options.planned_paths |= !v.planned.empty();
+      legend_options.highlight |= v.highlighted;
+    }
   }
   const TrajectoriesLayout layout =
       LayOutTrajectories(static_cast<int>(panels.size()), panels.front().region, width, height,
@@ -85,8 +88,8 @@ Scene BuildTrajectoriesFigure(const std::vector<FrameState>& panels, const std::
   scene.width = width;
   scene.height = height;
   scene.background = st.page;
-  scene.Add(Text{title, {width / 2.0f, 40 * layout.scale}, st.title_size, st.title,
-                 HAlign::kCenter});
+  scene.Add(
+      Text{title, {width / 2.0f, 40 * layout.scale}, st.title_size, st.title, HAlign::kCenter});
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const Mapping& m = layout.panels[p];
     // Each panel's colours are relative to its own maximum: the pdf spreads out over time.
@@ -94,8 +97,11 @@ Scene BuildTrajectoriesFigure(const std::vector<FrameState>& panels, const std::
     AppendAxes(scene, m, {"x [m]", p == 0 ? "y [m]" : ""}, st.axes);
     char label[64];
     std::snprintf(label, sizeof label, "t = %.1f s", panels[p].time);
-    scene.Add(Text{label, {(m.pixels().x0 + m.pixels().x1) / 2, m.pixels().y0 - 10 * layout.scale},
-                   st.subtitle_size * 1.1f, st.title, HAlign::kCenter});
+    scene.Add(Text{label,
+                   {(m.pixels().x0 + m.pixels().x1) / 2, m.pixels().y0 - 10 * layout.scale},
+                   st.subtitle_size * 1.1f,
+                   st.title,
+                   HAlign::kCenter});
   }
   if (any_density) {
     AppendColorBar(scene, layout.color_bar, 1.0, "pdf / panel maximum", st.axes);
@@ -118,8 +124,7 @@ ControlHistory ControlHistoryOf(const sim::MissionRecord& record, int sensor) {
   return h;
 }
 
-std::vector<Mapping> ControlsFigureMappings(const ControlHistory& history, int width,
-                                            int height) {
+std::vector<Mapping> ControlsFigureMappings(const ControlHistory& history, int width, int height) {
   const float s = height / 700.0f;
   const double t0 = history.times.empty() ? 0.0 : history.times.front();
   const double t1 = history.times.size() < 2 ? t0 + 1.0 : history.times.back();
@@ -154,8 +159,8 @@ Scene BuildControlsFigure(const ControlHistory& history, const std::string& titl
     const Point zero_b = m.ToPixel(m.world_x1(), 0.0);
     scene.Add(Polyline{{zero_a, zero_b}, 1.0f * s, st.axes.frame.WithAlpha(0.5f)});
     for (double b : {-1.0, 1.0}) {
-      scene.Add(Polyline{{m.ToPixel(m.world_x0(), b), m.ToPixel(m.world_x1(), b)}, 1.6f * s, bound,
-                         8 * s, 5 * s});
+      scene.Add(Polyline{
+          {m.ToPixel(m.world_x0(), b), m.ToPixel(m.world_x1(), b)}, 1.6f * s, bound, 8 * s, 5 * s});
     }
     Polyline line{{}, 1.8f * s, curve[axis]};
     for (std::size_t k = 0; k < history.u.size() && k + 1 < history.times.size(); ++k) {
@@ -171,11 +176,21 @@ Scene BuildControlsFigure(const ControlHistory& history, const std::string& titl
     const float ky = r.y0 - 12 * s;
     const float kx = r.x1 - 250 * s;
     scene.Add(Polyline{{{kx, ky}, {kx + 28 * s, ky}}, 1.8f * s, curve[axis]});
-    scene.Add(Text{std::string(names[axis]) + "(t)", {kx + 36 * s, ky}, st.legend_size,
-                   st.axes.text, HAlign::kLeft, VAlign::kMiddle});
+    scene.Add(Text{std::string(names[axis]) + "(t)",
+                   {kx + 36 * s, ky},
+                   st.legend_size,
+                   st.axes.text,
+                   HAlign::kLeft,
+                   VAlign::kMiddle});
     scene.Add(Polyline{{{kx + 110 * s, ky}, {kx + 138 * s, ky}}, 1.6f * s, bound, 8 * s, 5 * s});
-    scene.Add(Text{"bounds \xc2\xb1" "1", {kx + 146 * s, ky}, st.legend_size, st.axes.text,
-                   HAlign::kLeft, VAlign::kMiddle});
+    scene.Add(
+        Text{"bounds \xc2\xb1"
+             "1",
+             {kx + 146 * s, ky},
+             st.legend_size,
+             st.axes.text,
+             HAlign::kLeft,
+             VAlign::kMiddle});
   }
   return scene;
 }

@@ -15,8 +15,8 @@ FrameLayout ComputeFrameLayout(int width, int height, const sim::Region& region)
   const float h = static_cast<float>(height);
   // Room for the y tick labels on the left, the x labels below, the scale and legend right.
   const Rect area{84 * s, 80 * s, std::max(w - 310 * s, 100 * s), h - 64 * s};
-  Mapping fitted = Mapping::FitEqualAspect(region.x_min, region.x_max, region.y_min,
-                                           region.y_max, area);
+  Mapping fitted =
+      Mapping::FitEqualAspect(region.x_min, region.x_max, region.y_min, region.y_max, area);
   // Left-aligned, so the spare width goes to the right panel rather than a gap.
   Rect px = fitted.pixels();
   const float shift = px.x0 - area.x0;
@@ -48,8 +48,10 @@ Scene BuildFrameScene(const FrameState& state, int width, int height, const MapS
                 "%zu sensors  \xc2\xb7  step %d  \xc2\xb7  detection events so far: %d%s",
                 state.vehicles.size(), state.step, state.detections_so_far,
                 state.density ? "" : "  \xc2\xb7  (no pdf)");
-  scene.Add(Text{subtitle, {layout.title.x, layout.title.y + st.subtitle_size * 1.6f},
-                 st.subtitle_size, st.subtitle});
+  scene.Add(Text{subtitle,
+                 {layout.title.x, layout.title.y + st.subtitle_size * 1.6f},
+                 st.subtitle_size,
+                 st.subtitle});
 
   AppendMapContents(scene, state, layout.map, st);
   AppendAxes(scene, layout.map, {"x [m]", "y [m]"}, st.axes);

@@ -4,8 +4,8 @@
 
 namespace trackcover::render {
 
-FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecord& record,
-                          int step, FrameExtras extras) {
+FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecord& record, int step,
+                          FrameExtras extras) {
   FrameState state;
   state.scenario = scenario.name;
   state.planner = record.planner;
@@ -27,16 +27,19 @@ FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecor
     for (int s = 0; s <= k; ++s) v.trail.push_back(record.vehicle_states[s][i].head<2>());
     if (i < static_cast<int>(extras.planned_paths.size())) {
       const std::vector<Eigen::Vector2d>& path = extras.planned_paths[i];
-      const auto from = path.size() == record.vehicle_states.size() ? path.begin() + k
-                                                                    : path.begin();
+      const auto from =
+          path.size() == record.vehicle_states.size() ? path.begin() + k : path.begin();
       v.planned.assign(from, path.end());
     }
   }
 
-  const int m = record.target_positions.empty()
-                    ? 0
-                    : static_cast<int>(record.target_positions[std::min(
-                          k, static_cast<int>(record.target_positions.size()) - 1)].size());
+  const int m =
+      record.target_positions.empty()
+          ? 0
+          : static_cast<int>(record
+                                 .target_positions[std::min(
+                                     k, static_cast<int>(record.target_positions.size()) - 1)]
+                                 .size());
   state.targets.resize(m);
   for (int j = 0; j < m; ++j) {
     TargetView& t = state.targets[j];
@@ -57,8 +60,7 @@ FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecor
       marked_step = e.step;
       marked_targets.clear();
     }
-    if (std::find(marked_targets.begin(), marked_targets.end(), e.target) !=
-            marked_targets.end() ||
+    if (std::find(marked_targets.begin(), marked_targets.end(), e.target) != marked_targets.end() ||
         e.step >= static_cast<int>(record.target_positions.size()) ||
         e.target >= static_cast<int>(record.target_positions[e.step].size())) {
       continue;

@@ -12,7 +12,9 @@
 namespace trackcover::render {
 
 namespace {
-FT_Face Face(void* f) { return static_cast<FT_Face>(f); }
+FT_Face Face(void* f) {
+  return static_cast<FT_Face>(f);
+}
 }  // namespace
 
 GlyphAtlas::GlyphAtlas(const std::filesystem::path& font)

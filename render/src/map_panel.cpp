@@ -14,17 +14,19 @@ std::vector<Point> ToPixels(const Mapping& m, const std::vector<Eigen::Vector2d>
   return out;
 }
 
-Point ToPixel(const Mapping& m, const Eigen::Vector2d& p) { return m.ToPixel(p.x(), p.y()); }
+Point ToPixel(const Mapping& m, const Eigen::Vector2d& p) {
+  return m.ToPixel(p.x(), p.y());
+}
 
 }  // namespace
 
 MapStyle MapStyle::Scaled(float factor) const {
   MapStyle s = *this;
-  for (float* v : {&s.vehicle_radius, &s.fov_min_radius, &s.fov_outline_width, &s.trail_width,
-                   &s.planned_width, &s.planned_dash, &s.planned_gap, &s.target_size,
-                   &s.target_track_width, &s.event_size, &s.title_size, &s.subtitle_size,
-                   &s.legend_size, &s.axes.font_size, &s.axes.tick_length,
-                   &s.axes.line_width}) {
+  for (float* v :
+       {&s.vehicle_radius, &s.fov_min_radius, &s.fov_outline_width, &s.trail_width,
+        &s.planned_width, &s.planned_dash, &s.planned_gap, &s.target_size, &s.target_track_width,
+        &s.event_size, &s.highlight_width, &s.title_size, &s.subtitle_size, &s.legend_size,
+        &s.axes.font_size, &s.axes.tick_length, &s.axes.line_width}) {
     *v *= factor;
   }
   return s;
@@ -74,28 +76,40 @@ void AppendMapContents(Scene& scene, const FrameState& state, const Mapping& map
   }
   for (const TargetView& t : state.targets) {
     if (t.track.size() > 1) {
-      scene.Add(Polyline{ToPixels(mapping, t.track), style.target_track_width,
-                         style.target_track});
+      scene.Add(Polyline{ToPixels(mapping, t.track), style.target_track_width, style.target_track});
     }
   }
   for (const VehicleView& v : state.vehicles) {
-    const float r = std::max(static_cast<float>(v.fov_radius) * mapping.ScaleX(),
-                             style.fov_min_radius);
+    const float r =
+        std::max(static_cast<float>(v.fov_radius) * mapping.ScaleX(), style.fov_min_radius);
     scene.Add(Disk{ToPixel(mapping, v.position), r,
                    v.detecting ? style.fov_detecting_fill : style.fov_fill,
                    v.detecting ? style.fov_detecting_outline : style.fov_outline,
                    style.fov_outline_width * (v.detecting ? 1.6f : 1.0f)});
   }
   for (const Eigen::Vector2d& p : state.contacts) {
-    scene.Add(Marker{ToPixel(mapping, p), style.event_size, MarkerShape::kCross, style.contact,
-                     {}, style.event_size * 0.22f});
+    scene.Add(Marker{ToPixel(mapping, p),
+                     style.event_size,
+                     MarkerShape::kCross,
+                     style.contact,
+                     {},
+                     style.event_size * 0.22f});
   }
   for (const Eigen::Vector2d& p : state.detections) {
-    scene.Add(Marker{ToPixel(mapping, p), style.event_size, MarkerShape::kDiamond,
-                     style.detection, style.target_outline, 1.0f});
+    scene.Add(Marker{ToPixel(mapping, p), style.event_size, MarkerShape::kDiamond, style.detection,
+                     style.target_outline, 1.0f});
   }
   for (const VehicleView& v : state.vehicles) {
     scene.Add(Disk{ToPixel(mapping, v.position), style.vehicle_radius, style.vehicle});
+    if (v.highlighted) {
+      const float r =
+          std::max(static_cast<float>(v.fov_radius) * mapping.ScaleX(), style.fov_min_radius);
+      scene.Add(Disk{ToPixel(mapping, v.position),
+                     r + style.highlight_width * 2.5f,
+                     {0, 0, 0, 0},
+                     style.highlight,
+                     style.highlight_width});
+    }
   }
   for (const TargetView& t : state.targets) {
     scene.Add(Marker{ToPixel(mapping, t.position), style.target_size, MarkerShape::kStar,
@@ -112,15 +126,22 @@ struct LegendEntry {
 };
 
 constexpr LegendEntry kEntries[] = {
-    {0, "sensor and FoV"}, {1, "FoV while detecting"}, {2, "sensor trail"},
-    {3, "planned path"},   {4, "target (sampled)"},    {5, "target track"},
-    {6, "detection"},      {7, "contact"},
+    {0, "sensor and FoV"},
+    {1, "FoV while detecting"},
+    {2, "sensor trail"},
+    {3, "planned path"},
+    {4, "target (sampled)"},
+    {5, "target track"},
+    {6, "detection"},
+    {7, "contact"},
+    {8, "sensor of controls.png"},
 };
 
 std::vector<LegendEntry> EntriesFor(const LegendOptions& options) {
   std::vector<LegendEntry> out;
   for (const LegendEntry& e : kEntries) {
     if (e.kind == 3 && !options.planned_paths) continue;
+    if (e.kind == 8 && !options.highlight) continue;
     out.push_back(e);
   }
   return out;
@@ -134,30 +155,36 @@ void AppendSymbol(Scene& scene, int kind, Point c, float w, const MapStyle& s) {
       scene.Add(Disk{c, s.vehicle_radius, s.vehicle});
       break;
     case 1:
-      scene.Add(Disk{c, r, s.fov_detecting_fill, s.fov_detecting_outline,
-                     s.fov_outline_width * 1.6f});
+      scene.Add(
+          Disk{c, r, s.fov_detecting_fill, s.fov_detecting_outline, s.fov_outline_width * 1.6f});
       break;
     case 2:
       scene.Add(Polyline{{{c.x - w / 2, c.y}, {c.x + w / 2, c.y}}, s.trail_width, s.trail});
       break;
     case 3:
-      scene.Add(Polyline{{{c.x - w / 2, c.y}, {c.x + w / 2, c.y}}, s.planned_width, s.planned,
-                         s.planned_dash, s.planned_gap});
+      scene.Add(Polyline{{{c.x - w / 2, c.y}, {c.x + w / 2, c.y}},
+                         s.planned_width,
+                         s.planned,
+                         s.planned_dash,
+                         s.planned_gap});
       break;
     case 4:
       scene.Add(Marker{c, s.target_size, MarkerShape::kStar, s.target, s.target_outline, 1.2f});
       break;
     case 5:
-      scene.Add(Polyline{{{c.x - w / 2, c.y}, {c.x + w / 2, c.y}}, s.target_track_width,
-                         s.target_track});
+      scene.Add(
+          Polyline{{{c.x - w / 2, c.y}, {c.x + w / 2, c.y}}, s.target_track_width, s.target_track});
       break;
     case 6:
-      scene.Add(Marker{c, s.event_size, MarkerShape::kDiamond, s.detection, s.target_outline,
-                       1.0f});
+      scene.Add(
+          Marker{c, s.event_size, MarkerShape::kDiamond, s.detection, s.target_outline, 1.0f});
+      break;
+    case 7:
+      scene.Add(Marker{c, s.event_size, MarkerShape::kCross, s.contact, {}, s.event_size * 0.22f});
       break;
     default:
-      scene.Add(Marker{c, s.event_size, MarkerShape::kCross, s.contact, {},
-                       s.event_size * 0.22f});
+      scene.Add(Disk{c, s.vehicle_radius, s.vehicle});
+      scene.Add(Disk{c, r * 0.8f, {0, 0, 0, 0}, s.highlight, s.highlight_width});
       break;
   }
 }
@@ -177,21 +204,25 @@ void AppendLegend(Scene& scene, Rect area, const MapStyle& style, const LegendOp
   const float column_w = area.Width() / columns;
   const float symbol_w = style.legend_size * 2.2f;
   scene.Add(FilledRect{area, Hex(0x000000, 0.25f)});
-  scene.Add(Polyline{{{area.x0, area.y0}, {area.x1, area.y0}, {area.x1, area.y1},
-                      {area.x0, area.y1}},
-                     1.0f,
-                     style.axes.frame.WithAlpha(0.6f),
-                     0.0f,
-                     0.0f,
-                     true});
+  scene.Add(
+      Polyline{{{area.x0, area.y0}, {area.x1, area.y0}, {area.x1, area.y1}, {area.x0, area.y1}},
+               1.0f,
+               style.axes.frame.WithAlpha(0.6f),
+               0.0f,
+               0.0f,
+               true});
   for (std::size_t e = 0; e < entries.size(); ++e) {
     const int col = static_cast<int>(e) % columns;
     const int row = static_cast<int>(e) / columns;
     const float x = area.x0 + col * column_w + style.legend_size * 0.6f;
     const float y = area.y0 + style.legend_size * 0.4f + (row + 0.5f) * row_h;
     AppendSymbol(scene, entries[e].kind, {x + symbol_w / 2, y}, symbol_w, style);
-    scene.Add(Text{entries[e].label, {x + symbol_w + style.legend_size * 0.6f, y},
-                   style.legend_size, style.axes.text, HAlign::kLeft, VAlign::kMiddle});
+    scene.Add(Text{entries[e].label,
+                   {x + symbol_w + style.legend_size * 0.6f, y},
+                   style.legend_size,
+                   style.axes.text,
+                   HAlign::kLeft,
+                   VAlign::kMiddle});
   }
 }
 

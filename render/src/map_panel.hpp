@@ -16,6 +16,7 @@ void AppendMapContents(Scene& scene, const FrameState& state, const Mapping& map
 
 struct LegendOptions {
   bool planned_paths = true;
+  bool highlight = false;  // the "sensor of controls.png" entry
   int columns = 1;
 };
 

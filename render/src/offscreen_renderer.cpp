@@ -104,8 +104,7 @@ struct OffscreenRenderer::Impl {
         const float v1 = v0 + g.height;
         mesh.AddTexturedQuad(to_screen(u0, v0), to_screen(u1, v0), to_screen(u1, v1),
                              to_screen(u0, v1), g.atlas_x * inv, g.atlas_y * inv,
-                             (g.atlas_x + g.width) * inv, (g.atlas_y + g.height) * inv,
-                             text.color);
+                             (g.atlas_x + g.width) * inv, (g.atlas_y + g.height) * inv, text.color);
       }
       pen += g.advance;
     }
@@ -228,8 +227,12 @@ OffscreenRenderer::~OffscreenRenderer() {
   }
 }
 
-int OffscreenRenderer::width() const { return impl_->width; }
-int OffscreenRenderer::height() const { return impl_->height; }
+int OffscreenRenderer::width() const {
+  return impl_->width;
+}
+int OffscreenRenderer::height() const {
+  return impl_->height;
+}
 
 std::string OffscreenRenderer::GlRendererName() const {
   impl_->MakeCurrent();

@@ -65,8 +65,12 @@ void AppendAxes(Scene& scene, const Mapping& mapping, const AxesLabels& labels,
     const float x = mapping.ToPixel(v, mapping.world_y0()).x;
     if (style.grid.a > 0) scene.Add(Polyline{{{x, r.y0}, {x, r.y1}}, 1.0f, style.grid});
     scene.Add(Polyline{{{x, r.y1}, {x, r.y1 + tick}}, style.line_width, style.frame});
-    scene.Add(Text{FormatTick(v, step_of(xt)), {x, r.y1 + tick + gap}, style.font_size,
-                   style.text, HAlign::kCenter, VAlign::kTop});
+    scene.Add(Text{FormatTick(v, step_of(xt)),
+                   {x, r.y1 + tick + gap},
+                   style.font_size,
+                   style.text,
+                   HAlign::kCenter,
+                   VAlign::kTop});
   }
   const std::vector<double> yt =
       NiceTicks(mapping.world_y0(), mapping.world_y1(), labels.max_y_ticks);
@@ -77,7 +81,11 @@ void AppendAxes(Scene& scene, const Mapping& mapping, const AxesLabels& labels,
     widest = std::max(widest, static_cast<float>(text.size()));
     if (style.grid.a > 0) scene.Add(Polyline{{{r.x0, y}, {r.x1, y}}, 1.0f, style.grid});
     scene.Add(Polyline{{{r.x0 - tick, y}, {r.x0, y}}, style.line_width, style.frame});
-    scene.Add(Text{text, {r.x0 - tick - gap, y}, style.font_size, style.text, HAlign::kRight,
+    scene.Add(Text{text,
+                   {r.x0 - tick - gap, y},
+                   style.font_size,
+                   style.text,
+                   HAlign::kRight,
                    VAlign::kMiddle});
   }
   scene.Add(Polyline{{{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}},
@@ -87,14 +95,23 @@ void AppendAxes(Scene& scene, const Mapping& mapping, const AxesLabels& labels,
                      0.0f,
                      true});
   if (!labels.x.empty()) {
-    scene.Add(Text{labels.x, {(r.x0 + r.x1) / 2, r.y1 + tick + gap * 2 + style.font_size * 1.1f},
-                   style.font_size, style.text, HAlign::kCenter, VAlign::kTop});
+    scene.Add(Text{labels.x,
+                   {(r.x0 + r.x1) / 2, r.y1 + tick + gap * 2 + style.font_size * 1.1f},
+                   style.font_size,
+                   style.text,
+                   HAlign::kCenter,
+                   VAlign::kTop});
   }
   if (!labels.y.empty()) {
     // Digits are ~0.6 em wide in DejaVu Sans; clear the widest tick label.
     const float x = r.x0 - tick - gap * 2 - widest * style.font_size * 0.62f;
-    scene.Add(Text{labels.y, {x, (r.y0 + r.y1) / 2}, style.font_size, style.text,
-                   HAlign::kCenter, VAlign::kBottom, true});
+    scene.Add(Text{labels.y,
+                   {x, (r.y0 + r.y1) / 2},
+                   style.font_size,
+                   style.text,
+                   HAlign::kCenter,
+                   VAlign::kBottom,
+                   true});
   }
 }
 
@@ -121,15 +138,24 @@ void AppendColorBar(Scene& scene, Rect bar, double max_value, const std::string&
     const float y = m.ToPixel(0.0, v).y;
     const std::string text = FormatTick(v, step);
     widest = std::max(widest, static_cast<float>(text.size()));
-    scene.Add(Polyline{{{bar.x1, y}, {bar.x1 + style.tick_length, y}}, style.line_width,
-                       style.frame});
-    scene.Add(Text{text, {bar.x1 + style.tick_length * 1.8f, y}, style.font_size, style.text,
-                   HAlign::kLeft, VAlign::kMiddle});
+    scene.Add(
+        Polyline{{{bar.x1, y}, {bar.x1 + style.tick_length, y}}, style.line_width, style.frame});
+    scene.Add(Text{text,
+                   {bar.x1 + style.tick_length * 1.8f, y},
+                   style.font_size,
+                   style.text,
+                   HAlign::kLeft,
+                   VAlign::kMiddle});
   }
   if (!label.empty()) {
     const float x = bar.x1 + style.tick_length * 2.5f + widest * style.font_size * 0.62f;
-    scene.Add(Text{label, {x, (bar.y0 + bar.y1) / 2}, style.font_size, style.text,
-                   HAlign::kCenter, VAlign::kTop, true});
+    scene.Add(Text{label,
+                   {x, (bar.y0 + bar.y1) / 2},
+                   style.font_size,
+                   style.text,
+                   HAlign::kCenter,
+                   VAlign::kTop,
+                   true});
   }
 }
 

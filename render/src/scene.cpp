@@ -4,15 +4,14 @@
 
 namespace trackcover::render {
 
-Mapping::Mapping(double world_x0, double world_x1, double world_y0, double world_y1,
-                 Rect pixels)
+Mapping::Mapping(double world_x0, double world_x1, double world_y0, double world_y1, Rect pixels)
     : wx0_(world_x0), wx1_(world_x1), wy0_(world_y0), wy1_(world_y1), pixels_(pixels) {
   sx_ = pixels.Width() / std::max(world_x1 - world_x0, 1e-12);
   sy_ = pixels.Height() / std::max(world_y1 - world_y0, 1e-12);
 }
 
-Mapping Mapping::FitEqualAspect(double world_x0, double world_x1, double world_y0,
-                                double world_y1, Rect area) {
+Mapping Mapping::FitEqualAspect(double world_x0, double world_x1, double world_y0, double world_y1,
+                                Rect area) {
   const double w = std::max(world_x1 - world_x0, 1e-12);
   const double h = std::max(world_y1 - world_y0, 1e-12);
   const double scale = std::min(area.Width() / w, area.Height() / h);

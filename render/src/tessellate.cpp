@@ -10,13 +10,19 @@ namespace {
 
 constexpr float kFringe = 0.5f;  // half the anti-aliasing ramp: coverage goes 1 -> 0 over 1 px
 
-Point Sub(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-float Length(Point a) { return std::sqrt(a.x * a.x + a.y * a.y); }
+Point Sub(Point a, Point b) {
+  return {a.x - b.x, a.y - b.y};
+}
+float Length(Point a) {
+  return std::sqrt(a.x * a.x + a.y * a.y);
+}
 Point Normalized(Point a) {
   const float l = Length(a);
   return l > 0 ? Point{a.x / l, a.y / l} : Point{0, 0};
 }
-Point Perp(Point d) { return {-d.y, d.x}; }
+Point Perp(Point d) {
+  return {-d.y, d.x};
+}
 
 int SegmentsFor(float radius) {
   // Chord error radius * (1 - cos(pi / n)) stays under ~0.15 px.
@@ -26,12 +32,12 @@ int SegmentsFor(float radius) {
 }  // namespace
 
 std::uint32_t Mesh::Push(float x, float y, const Rgba& color, float alpha_scale) {
-  vertices.push_back({x,
-                      y,
-                      solid_u_,
-                      solid_v_,
-                      {ToByte(color.r), ToByte(color.g), ToByte(color.b),
-                       ToByte(color.a * alpha_scale)}});
+  vertices.push_back(
+      {x,
+       y,
+       solid_u_,
+       solid_v_,
+       {ToByte(color.r), ToByte(color.g), ToByte(color.b), ToByte(color.a * alpha_scale)}});
   return static_cast<std::uint32_t>(vertices.size() - 1);
 }
 
@@ -124,8 +130,7 @@ void Mesh::FillPolygon(const std::vector<Point>& polygon, const Rgba& color) {
   }
 }
 
-void Mesh::Stroke(const std::vector<Point>& points, bool closed, float width,
-                  const Rgba& color) {
+void Mesh::Stroke(const std::vector<Point>& points, bool closed, float width, const Rgba& color) {
   const int n = static_cast<int>(points.size());
   if (n < 2 || color.a <= 0) return;
   const float h = std::max(width / 2, kFringe);
@@ -204,8 +209,8 @@ void Mesh::AddMarker(const Marker& m) {
       polygon = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
       break;
     case MarkerShape::kTriangle:
-      polygon = {{c.x, c.y - r}, {c.x + r * 0.866f, c.y + r * 0.5f},
-                 {c.x - r * 0.866f, c.y + r * 0.5f}};
+      polygon = {
+          {c.x, c.y - r}, {c.x + r * 0.866f, c.y + r * 0.5f}, {c.x - r * 0.866f, c.y + r * 0.5f}};
       break;
     case MarkerShape::kStar:
       for (int k = 0; k < 10; ++k) {

@@ -1,9 +1,9 @@
 #include "trackcover/render/video_encoder.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -51,8 +51,7 @@ std::filesystem::path FindExecutable(const std::string& name) {
     const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
     const std::filesystem::path candidate = std::filesystem::path(dir) / name;
     std::error_code ec;
-    if (::access(candidate.c_str(), X_OK) == 0 &&
-        !std::filesystem::is_directory(candidate, ec)) {
+    if (::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate, ec)) {
       return candidate;
     }
     start = end + 1;
@@ -86,12 +85,35 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const VideoOptions
   temp_name.append(std::to_string(::getpid()));
   temp_path_ = path.parent_path() / temp_name;
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
-  std::vector<std::string> args = {ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgba", "-video_size", size,
-                                   "-framerate", sim::FormatNumber(options.fps), "-i", "pipe:0",
-                                   "-an", "-c:v", options.codec, "-preset", options.preset,
-                                   "-crf", std::to_string(options.crf), "-pix_fmt", "yuv420p",
-                                   "-movflags", "+faststart", "-f", "mp4", temp_path_.string()};
+  std::vector<std::string> args = {ffmpeg.string(),
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgba",
+                                   "-video_size",
+                                   size,
+                                   "-framerate",
+                                   sim::FormatNumber(options.fps),
+                                   "-i",
+                                   "pipe:0",
+                                   "-an",
+                                   "-c:v",
+                                   options.codec,
+                                   "-preset",
+                                   options.preset,
+                                   "-crf",
+                                   std::to_string(options.crf),
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   "-f",
+                                   "mp4",
+                                   temp_path_.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -23,17 +23,20 @@ Box<double> InitialGaussian(const TargetModel& target, const GridGeometry& grid)
   const Eigen::Matrix2d& cov = target.initial_covariance;
   const Eigen::Matrix2d inv = cov.inverse();
   const double norm = 1.0 / (2.0 * std::numbers::pi * std::sqrt(cov.determinant()));
-  const double sigma_min = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov)
-                                         .eigenvalues()
-                                         .minCoeff());
+  const double sigma_min =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues().minCoeff());
   const int sub = std::max(1, static_cast<int>(std::ceil(1.5 * grid.cell / sigma_min)));
   const Eigen::Vector2d mu = target.initial_mean;
   const double hx = kGaussianReach * std::sqrt(cov(0, 0));
   const double hy = kGaussianReach * std::sqrt(cov(1, 1));
-  const int x0 = static_cast<int>(std::floor((mu.x() - hx - grid.x0) / grid.cell));
-  const int y0 = static_cast<int>(std::floor((mu.y() - hy - grid.y0) / grid.cell));
-  const int x1 = static_cast<int>(std::ceil((mu.x() + hx - grid.x0) / grid.cell)) + 1;
-  const int y1 = static_cast<int>(std::ceil((mu.y() + hy - grid.y0) / grid.cell)) + 1;
+  // The Gaussian's reach, clipped to the grid before anything is allocated.
+  auto index = [&](double x, double origin) {
+    return std::clamp((x - origin) / grid.cell, -1.0, static_cast<double>(grid.nx + grid.ny));
+  };
+  const int x0 = std::max(static_cast<int>(std::floor(index(mu.x() - hx, grid.x0))), 0);
+  const int y0 = std::max(static_cast<int>(std::floor(index(mu.y() - hy, grid.y0))), 0);
+  const int x1 = std::min(static_cast<int>(std::ceil(index(mu.x() + hx, grid.x0))) + 1, grid.nx);
+  const int y1 = std::min(static_cast<int>(std::ceil(index(mu.y() + hy, grid.y0))) + 1, grid.ny);
   Box<double> box = Box<double>::Zeros(x0, y0, x1 - x0, y1 - y0);
   for (int iy = y0; iy < y1; ++iy) {
     double* row = box.Row(iy);
@@ -51,8 +54,8 @@ Box<double> InitialGaussian(const TargetModel& target, const GridGeometry& grid)
       row[ix - x0] = norm * s / (sub * sub);
     }
   }
-  CropToGrid(&box, grid.nx, grid.ny);
-  TrimBorders(&box, kBeliefTrimMass / grid.CellArea());
+  FlushNegligible(&box, kNegligibleRelative * MaxAbs(box));
+  CropAndTrim(&box, GridRect(grid), kBeliefTrimMass / grid.CellArea());
   return box;
 }
 
@@ -83,11 +86,12 @@ void CheckTargetModel(const TargetModel& target) {
   }
 }
 
-Box<double> TrimmedPrefilter(const Box<double>& values) {
-  Box<double> coef = CubicPrefilter(values);
+Box<double> TrimmedPrefilter(const Box<double>& values, int pad, double rel_budget) {
+  Box<double> coef = CubicPrefilter(values, pad);
   double abs_sum = 0.0;
   for (double c : coef.v) abs_sum += std::abs(c);
-  TrimBorders(&coef, 1e-14 * abs_sum);
+  CropAndTrim(&coef, Extent(coef), rel_budget * abs_sum);
+  FlushNegligible(&coef, kNegligibleRelative * MaxAbs(coef));
   return coef;
 }
 
@@ -106,8 +110,8 @@ BeliefChain BuildBeliefChain(const TargetModel& target, const GridGeometry& grid
     const Box<double> kernel =
         DisplacementKernel(in.heading, in.speed, in.Duration(), grid.cell, 0.5 * grid.cell);
     values = Convolve(chain.coef.back(), kernel);
-    CropToGrid(&values, grid.nx, grid.ny);
-    TrimBorders(&values, kBeliefTrimMass / grid.CellArea());
+    FlushNegligible(&values, kNegligibleRelative * MaxAbs(values));
+    CropAndTrim(&values, GridRect(grid), kBeliefTrimMass / grid.CellArea());
   }
   return chain;
 }

@@ -20,10 +20,17 @@ void CheckTargetModel(const TargetModel& target);
 
 BeliefChain BuildBeliefChain(const TargetModel& target, const GridGeometry& grid);
 
-// Spline coefficients with negligible borders trimmed, so convolutions skip them.
-Box<double> TrimmedPrefilter(const Box<double>& values);
+// Spline coefficients with borders trimmed while their absolute sum stays under
+// rel_budget of the total, so convolutions skip them; `pad` as in CubicPrefilter.
+Box<double> TrimmedPrefilter(const Box<double>& values, int pad = 20, double rel_budget = 1e-14);
+
+inline Rect GridRect(const GridGeometry& g) {
+  return Rect{0, 0, g.nx, g.ny};
+}
 
 // Mass below which a border row or column of a density box is dropped, per unit total.
 inline constexpr double kBeliefTrimMass = 1e-12;
+// Values (and spline coefficients) below this fraction of the box's largest are set to zero.
+inline constexpr double kNegligibleRelative = 1e-16;
 
 }  // namespace trackcover::sim::coverage_detail

@@ -128,8 +128,8 @@ struct QuarterAngle {
 };
 inline QuarterAngle FromQuarterTan(double t) {
   const double inv = 1.0 / (1.0 + t * t);
-  const double s = 2.0 * t * inv;          // sin(x / 2)
-  const double c = (1.0 - t * t) * inv;    // cos(x / 2)
+  const double s = 2.0 * t * inv;        // sin(x / 2)
+  const double c = (1.0 - t * t) * inv;  // cos(x / 2)
   return {2.0 * s * c, c * c - s * s, 4.0 * inv};
 }
 // tan(x / 4) from sin x for |x| <= pi/2, without inverse trigonometry.
@@ -141,6 +141,13 @@ inline double QuarterTanFromSin(double sin_x) {
 }
 
 }  // namespace
+
+int ConeIntegral::NodesFor(double width, double speed_span) const {
+  double n = nodes_;
+  if (!heading_.IsUniform()) n = std::max(n, std::ceil(6.0 * width / heading_.Scale()));
+  if (!speed_.IsUniform()) n = std::max(n, std::ceil(6.0 * speed_span / speed_.Scale()));
+  return static_cast<int>(std::min(n, static_cast<double>(kMaxCachedGaussNodes)));
+}
 
 double ConeIntegral::PieceOutside(double d, double phi1, double phi2, double theta0) const {
   // Substituting sin(phi) = (r / d) sin(gamma) turns the square-root edges of the heading
@@ -164,14 +171,26 @@ double ConeIntegral::PieceOutside(double d, double phi1, double phi2, double the
   double v_lo, v_hi, sg;
   at(tc, &v_lo, &v_hi, &sg);
   if (v_hi <= speed_.Low() || v_lo >= speed_.High()) return 0.0;
-  const bool full = v_lo <= speed_.Low() && v_hi >= speed_.High();
-  if (full && heading_.IsUniform()) return (phi2 - phi1) / theta_width_;
-
-  const GaussRule& rule = CachedGaussRule(nodes_);
+  // Every speed detects: the heading mass of the piece, in closed form.
+  if (v_lo <= speed_.Low() && v_hi >= speed_.High()) {
+    return heading_.IsUniform() ? (phi2 - phi1) / theta_width_
+                                : heading_.Cdf(theta0 + phi2) - heading_.Cdf(theta0 + phi1);
+  }
+  double span = 0.0;
+  if (!speed_.IsUniform()) {
+    // How far the speed bounds sweep over the piece (ends and middle).
+    double lo1, hi1, lo2, hi2;
+    at(t1, &lo1, &hi1, &sg);
+    at(t2, &lo2, &hi2, &sg);
+    span = std::max({std::abs(hi2 - hi1), std::abs(lo2 - lo1), std::abs(v_hi - hi1),
+                     std::abs(v_hi - hi2), std::abs(v_lo - lo1), std::abs(v_lo - lo2)});
+  }
+  const int n = NodesFor(phi2 - phi1, span);
+  const GaussRule& rule = CachedGaussRule(n);
   double sum = 0.0;
-  for (int i = 0; i < nodes_; ++i) {
+  for (int i = 0; i < n; ++i) {
     const double jac = at(tc + th * rule.x[i], &v_lo, &v_hi, &sg);
-    double f = full ? 1.0 : SpeedMass(v_lo, v_hi);
+    double f = SpeedMass(v_lo, v_hi);
     if (heading_.IsUniform()) {
       f /= theta_width_;
     } else {
@@ -200,15 +219,23 @@ double ConeIntegral::PieceInside(double d, double phi1, double phi2, double thet
   double jac;
   const double v_mid = v_hi_at(tc, &jac);
   if (v_mid <= speed_.Low()) return 0.0;
-  const bool full = v_mid >= speed_.High();
-  if (full && heading_.IsUniform()) return (phi2 - phi1) / theta_width_;
-
-  const GaussRule& rule = CachedGaussRule(nodes_);
+  if (v_mid >= speed_.High()) {
+    return heading_.IsUniform() ? (phi2 - phi1) / theta_width_
+                                : heading_.Cdf(theta0 + phi2) - heading_.Cdf(theta0 + phi1);
+  }
+  double span = 0.0;
+  if (!speed_.IsUniform()) {
+    const double a = v_hi_at(t1, &jac);
+    const double b = v_hi_at(t2, &jac);
+    span = std::max({std::abs(b - a), std::abs(v_mid - a), std::abs(v_mid - b)});
+  }
+  const int n = NodesFor(phi2 - phi1, span);
+  const GaussRule& rule = CachedGaussRule(n);
   double sum = 0.0;
-  for (int i = 0; i < nodes_; ++i) {
+  for (int i = 0; i < n; ++i) {
     const double t = tc + th * rule.x[i];
     const double v_hi = v_hi_at(t, &jac);
-    double f = full ? 1.0 : speed_.Cdf(v_hi);
+    double f = speed_.Cdf(v_hi);
     f *= heading_.IsUniform() ? 1.0 / theta_width_
                               : heading_.PdfInside(theta0 + m * kPi + 4.0 * std::atan(t));
     sum += rule.w[i] * f * jac;

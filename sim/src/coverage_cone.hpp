@@ -25,6 +25,9 @@ class ConeIntegral {
   // segment whose heading is theta0 + phi.
   double PieceOutside(double d, double phi1, double phi2, double theta0) const;
   double PieceInside(double d, double phi1, double phi2, double theta0) const;
+  // Gauss nodes for a piece of heading width `width` over which the speed bounds sweep
+  // `speed_span`: more where a narrow truncated normal varies across it.
+  int NodesFor(double width, double speed_span) const;
   double SpeedMass(double v_lo, double v_hi) const {
     return speed_.Cdf(v_hi) - (v_lo > 0.0 ? speed_.Cdf(v_lo) : 0.0);
   }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <initializer_list>
 #include <numbers>
 #include <stdexcept>
 
@@ -39,9 +38,26 @@ struct Cuts {
 
 int NodesFor(double length, double spacing, int min_nodes) {
   const double n = std::ceil(length / spacing) + 1.0;
-  return static_cast<int>(std::clamp(n, static_cast<double>(min_nodes),
-                                     static_cast<double>(kMaxCachedGaussNodes)));
+  return static_cast<int>(
+      std::clamp(n, static_cast<double>(min_nodes), static_cast<double>(kMaxCachedGaussNodes)));
 }
+
+// A piece [c - h, c + h] through x in [-1, 1] with y = c + h sin(pi x / 2): G's kinks at the
+// piece ends are tangencies where the integrand goes like sqrt(distance); the map makes that
+// smooth in x, so Gauss keeps converging fast. Returns the node and its dy/dx.
+struct Mapped {
+  double y;
+  double dy;
+};
+inline Mapped SineMap(double c, double h, double x) {
+  constexpr double kHalfPi = 0.5 * std::numbers::pi;
+  return {c + h * std::sin(kHalfPi * x), h * kHalfPi * std::cos(kHalfPi * x)};
+}
+// The map stretches the middle of a piece by pi/2: node counts follow.
+constexpr double kSineStretch = 0.5 * std::numbers::pi;
+
+// Smooth pieces longer than this many node spacings are split.
+constexpr double kMaxPieceSpacings = 8.0;
 
 class ExactIntegrator {
  public:
@@ -61,7 +77,7 @@ class ExactIntegrator {
     const double v_lo = interval_.speed.low;
     const double v_hi = interval_.speed.high;
     if (tau_ <= 0.0 || v_hi <= 0.0) {
-      RadialPieces({0.0, r_}, /*cone=*/false);
+      RadialPiece(0.0, r_, /*cone=*/false, /*map=*/false);  // a plain disk: smooth up to r
     } else {
       const double rho0 = std::max(0.0, tau_ * v_lo - r_);
       const double rho1 = tau_ * v_hi + r_;
@@ -74,27 +90,45 @@ class ExactIntegrator {
       }
       cuts.Add(rho1);
       cuts.SortUnique();
-      for (int k = 0; k + 1 < cuts.n; ++k) RadialPiece(cuts.v[k], cuts.v[k + 1], true);
+      for (int k = 0; k + 1 < cuts.n; ++k) {
+        // Where G is identically 1 no tangency sits inside the piece: plain Gauss.
+        const bool constant = cuts.v[k + 1] <= r_ - tau_ * v_hi;
+        RadialPiece(cuts.v[k], cuts.v[k + 1], true, !constant);
+      }
     }
     if (grad) *grad = g_;
     return p_;
   }
 
  private:
-  void RadialPieces(std::initializer_list<double> ends, bool cone) {
-    const double* e = ends.begin();
-    for (std::size_t k = 0; k + 1 < ends.size(); ++k) RadialPiece(e[k], e[k + 1], cone);
+  void RadialPiece(double a, double b, bool cone, bool map) {
+    if (!(b > a)) return;
+    if (map) {
+      const GaussRule& rule = CachedGaussRule(NodesFor(kSineStretch * (b - a), spacing_, 6));
+      const double c = 0.5 * (a + b);
+      const double h = 0.5 * (b - a);
+      for (std::size_t i = 0; i < rule.x.size(); ++i) {
+        const Mapped m = SineMap(c, h, rule.x[i]);
+        Ring(m.y, rule.w[i] * m.dy * m.y, cone);
+      }
+      return;
+    }
+    // Smooth inside: sub-pieces of a few node spacings keep the nodes evenly spread (one long
+    // Gauss rule would crowd them at the ends).
+    const int parts = SubPieces(b - a);
+    const double len = (b - a) / parts;
+    const GaussRule& rule = CachedGaussRule(NodesFor(len, spacing_, parts == 1 ? 6 : 4));
+    for (int p = 0; p < parts; ++p) {
+      const double c = a + (p + 0.5) * len;
+      for (std::size_t i = 0; i < rule.x.size(); ++i) {
+        const double rho = c + 0.5 * len * rule.x[i];
+        Ring(rho, rule.w[i] * 0.5 * len * rho, cone);
+      }
+    }
   }
 
-  void RadialPiece(double a, double b, bool cone) {
-    if (!(b > a)) return;
-    const GaussRule& rule = CachedGaussRule(NodesFor(b - a, spacing_, 6));
-    const double c = 0.5 * (a + b);
-    const double h = 0.5 * (b - a);
-    for (std::size_t i = 0; i < rule.x.size(); ++i) {
-      const double rho = c + h * rule.x[i];
-      Ring(rho, rule.w[i] * h * rho, cone);
-    }
+  int SubPieces(double length) const {
+    return std::max(1, static_cast<int>(std::ceil(length / (kMaxPieceSpacings * spacing_))));
   }
 
   // One circle |d| = rho of the polar rule, split where G has kinks in the angle of d.
@@ -147,14 +181,25 @@ class ExactIntegrator {
     for (int k = 0; k + 1 < cuts.n; ++k) {
       const double a = cuts.v[k];
       const double b = cuts.v[k + 1];
-      // A whole ring needs a few nodes per quadrant even when it is small.
-      const int min_nodes = full_circle && cuts.n == 2 ? 8 : 3;
-      const GaussRule& rule = CachedGaussRule(NodesFor(rho * (b - a), spacing_, min_nodes));
-      const double c = 0.5 * (a + b);
-      const double h = 0.5 * (b - a);
-      for (std::size_t i = 0; i < rule.x.size(); ++i) {
-        const double beta = c + h * rule.x[i];
-        Node(rho * std::cos(beta), rho * std::sin(beta), weight * h * rule.w[i], cone);
+      if (cuts.n == 2 && full_circle) {
+        // An uncut ring is periodic and smooth: the trapezoid rule converges geometrically.
+        const int n = std::max(8, static_cast<int>(std::ceil(rho * kTwoPi / spacing_)));
+        const double step = kTwoPi / n;
+        for (int i = 0; i < n; ++i) {
+          const double beta = a + (i + 0.5) * step;
+          Node(rho * std::cos(beta), rho * std::sin(beta), weight * step, cone);
+        }
+        continue;
+      }
+      const int parts = SubPieces(rho * (b - a));
+      const double len = (b - a) / parts;
+      const GaussRule& rule = CachedGaussRule(NodesFor(rho * len, spacing_, 3));
+      for (int p = 0; p < parts; ++p) {
+        const double mid = a + (p + 0.5) * len;
+        for (std::size_t i = 0; i < rule.x.size(); ++i) {
+          const double beta = mid + 0.5 * len * rule.x[i];
+          Node(rho * std::cos(beta), rho * std::sin(beta), weight * 0.5 * len * rule.w[i], cone);
+        }
       }
     }
   }

@@ -1,13 +1,16 @@
 // FastCoverage: time marginals f_X(t_k) precomputed once (float, trimmed boxes), P_d as their
-// integral over each disk with a one-cell linear edge.
+// integral over each disk with a smooth edge (coverage_disk.hpp).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include "coverage_disk.hpp"
 #include "coverage_impl.hpp"
+#include "coverage_marginal.hpp"
 
 namespace trackcover::sim {
 
@@ -20,15 +23,8 @@ struct FastCoverage::Data {
 
 namespace {
 
-coverage_detail::Box<float> ToFloat(const coverage_detail::Box<double>& b) {
-  coverage_detail::Box<float> f;
-  f.ix0 = b.ix0;
-  f.iy0 = b.iy0;
-  f.nx = b.nx;
-  f.ny = b.ny;
-  f.v.assign(b.v.begin(), b.v.end());
-  return f;
-}
+// Stored marginal values below this fraction of the largest are zero (float keeps ~1e-7).
+constexpr double kNegligibleMarginal = 1e-12;
 
 }  // namespace
 
@@ -43,12 +39,23 @@ FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times
   data->marginals.resize(k_count);
   int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   workers = std::clamp(workers, 1, std::max(k_count, 1));
-  // Each time is independent; workers take the next index from a shared counter.
+  // Each time is independent; workers take the next index from a shared counter, so the
+  // result does not depend on the thread count. A worker's failure (bad_alloc) is rethrown here.
   std::atomic<int> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
   auto work = [&] {
-    for (int k = next++; k < k_count; k = next++) {
-      data->marginals[k] = ToFloat(
-          coverage_detail::SharpenForRampDisk(coverage_detail::ComputeMarginal(impl, data->times[k])));
+    try {
+      coverage_detail::MarginalBuilder builder(impl);
+      for (int k = next++; k < k_count; k = next++) {
+        const coverage_detail::Rect r = builder.Compute(data->times[k]);
+        data->marginals[k] =
+            coverage_detail::SharpenedForDisk(builder.Values(), r, kNegligibleMarginal);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = k_count;
     }
   };
   if (workers == 1) {
@@ -58,22 +65,39 @@ FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times
     for (int w = 0; w < workers; ++w) pool.emplace_back(work);
     for (std::thread& th : pool) th.join();
   }
+  if (failure) std::rethrow_exception(failure);
   data->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   data_ = std::move(data);
 }
 
-int FastCoverage::NumTimes() const { return static_cast<int>(data_->times.size()); }
-const std::vector<double>& FastCoverage::Times() const { return data_->times; }
-double FastCoverage::PrecomputeSeconds() const { return data_->precompute_seconds; }
+int FastCoverage::NumTimes() const {
+  return static_cast<int>(data_->times.size());
+}
+const std::vector<double>& FastCoverage::Times() const {
+  return data_->times;
+}
+double FastCoverage::PrecomputeSeconds() const {
+  return data_->precompute_seconds;
+}
 
-double FastCoverage::Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad) const {
-  const coverage_detail::Box<float>& f = data_->marginals.at(k);
+namespace {
+
+double DiskPd(const coverage_detail::Box<float>& f, const GridGeometry& grid,
+              const Eigen::Vector2d& s, double r, const coverage_detail::EdgeProfile& edge,
+              Eigen::Vector2d* grad) {
   if (!(r > 0.0) || !s.allFinite() || f.Empty()) {
     if (grad) grad->setZero();
     return 0.0;
   }
-  return coverage_detail::RampDiskIntegral(f, data_->grid, s, r, grad);
+  return coverage_detail::SmoothDiskIntegral(f, grid, s, edge, grad);
+}
+
+}  // namespace
+
+double FastCoverage::Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad) const {
+  const coverage_detail::Box<float>& f = data_->marginals.at(k);
+  return DiskPd(f, data_->grid, s, r, coverage_detail::EdgeProfile(r, data_->grid.cell), grad);
 }
 
 double FastCoverage::Objective(const NetworkPositions& positions, const std::vector<double>& radii,
@@ -83,19 +107,33 @@ double FastCoverage::Objective(const NetworkPositions& positions, const std::vec
     throw std::invalid_argument("FastCoverage::Objective: positions must have one row per time");
   }
   const double inv_k = k_count == 0 ? 0.0 : 1.0 / static_cast<double>(k_count);
+  // One edge profile per sensor, not per evaluation.
+  std::vector<coverage_detail::EdgeProfile> profiles;
+  profiles.reserve(radii.size());
+  for (double r : radii) profiles.emplace_back(r, data_->grid.cell);
   if (grad) grad->resize(k_count);
   if (per_time) per_time->assign(k_count, 0.0);
   double total = 0.0;
   for (std::size_t k = 0; k < k_count; ++k) {
     const std::vector<Eigen::Vector2d>& row = positions[k];
     if (row.size() != radii.size()) {
-      throw std::invalid_argument("FastCoverage::Objective: each row needs one position per radius");
+      throw std::invalid_argument(
+          "FastCoverage::Objective: each row needs one position per radius");
+    }
+    if (k + 1 < k_count && positions[k + 1].size() == radii.size()) {
+      const coverage_detail::Box<float>& next = data_->marginals[k + 1];
+      for (std::size_t i = 0; i < radii.size(); ++i) {
+        if (positions[k + 1][i].allFinite() && radii[i] > 0.0) {
+          coverage_detail::PrefetchDisk(next, data_->grid, positions[k + 1][i], radii[i]);
+        }
+      }
     }
     if (grad) (*grad)[k].resize(row.size());
     double sum = 0.0;
     for (std::size_t i = 0; i < row.size(); ++i) {
       Eigen::Vector2d g;
-      sum += Pd(static_cast<int>(k), row[i], radii[i], grad ? &g : nullptr);
+      sum += DiskPd(data_->marginals[k], data_->grid, row[i], radii[i], profiles[i],
+                    grad ? &g : nullptr);
       if (grad) (*grad)[k][i] = inv_k * g;
     }
     if (per_time) (*per_time)[k] = sum;

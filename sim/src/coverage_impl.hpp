@@ -12,10 +12,10 @@ struct CoverageModel::Impl {
   Region region;
   CoverageSettings settings;
   GridGeometry grid;
-  std::vector<DensityGrid> beliefs;                  // f_Xj values, one per interval
-  std::vector<coverage_detail::Box<double>> coef;    // their cubic-spline coefficients
-  int coarsening = 1;                                // fast path grid = coarsening x cell
-  std::vector<coverage_detail::Box<double>> coarse_coef;  // beliefs' splines on that grid
+  std::vector<DensityGrid> beliefs;                      // f_Xj values, one per interval
+  std::vector<coverage_detail::Box<double>> coef;        // their cubic-spline coefficients
+  int coarsening = 1;                                    // fast path grid = coarsening x cell
+  std::vector<coverage_detail::Box<float>> coarse_coef;  // beliefs' splines on that grid
   std::vector<BeliefMass> mass;
   double exact_node_spacing = 1.0;  // resolved from settings
   double precompute_seconds = 0.0;
@@ -30,9 +30,6 @@ struct IntervalTime {
   double tau = 0.0;
 };
 IntervalTime LocateTime(const TargetModel& target, double t);
-
-// f_X(t) on the belief grid, cropped to it and trimmed to the box of non-negligible mass.
-Box<double> ComputeMarginal(const CoverageModel::Impl& model, double t);
 
 DensityGrid ToDensityGrid(const GridGeometry& grid, Box<double> box);
 Box<double> ToBox(const DensityGrid& density);

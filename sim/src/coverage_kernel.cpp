@@ -35,10 +35,17 @@ ProbabilityNodes DistributionNodes(const ScalarDistribution& d, int n) {
 
 Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDistribution& speed,
                                double tau, double cell, double node_spacing) {
+  Box<double> k;
+  DisplacementKernelInto(heading, speed, tau, cell, node_spacing, &k);
+  return k;
+}
+
+void DisplacementKernelInto(const ScalarDistribution& heading, const ScalarDistribution& speed,
+                            double tau, double cell, double node_spacing, Box<double>* kernel) {
   const double reach = tau * std::max(speed.high, 0.0);
   const int n_heading =
-      2 + static_cast<int>(std::ceil(reach * std::max(heading.high - heading.low, 0.0) /
-                                     node_spacing));
+      2 +
+      static_cast<int>(std::ceil(reach * std::max(heading.high - heading.low, 0.0) / node_spacing));
   const int n_speed =
       2 + static_cast<int>(std::ceil(tau * std::max(speed.high - speed.low, 0.0) / node_spacing));
   const ProbabilityNodes th = DistributionNodes(heading, n_heading);
@@ -57,7 +64,8 @@ Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDi
       ky1 = std::max(ky1, static_cast<int>(std::floor(py)) + 3);
     }
   }
-  Box<double> k = Box<double>::Zeros(kx0, ky0, kx1 - kx0, ky1 - ky0);
+  Box<double>& k = *kernel;
+  k.Reset(kx0, ky0, kx1 - kx0, ky1 - ky0);
   double wx[4], wy[4];
   for (std::size_t a = 0; a < th.x.size(); ++a) {
     const double c = std::cos(th.x[a]);
@@ -79,39 +87,45 @@ Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDi
       }
     }
   }
-  return k;
 }
 
-Box<double> Convolve(const Box<double>& coef, const Box<double>& kernel) {
-  if (coef.Empty() || kernel.Empty()) return Box<double>{};
-  Box<double> out = Box<double>::Zeros(coef.ix0 + kernel.ix0, coef.iy0 + kernel.iy0,
-                                       coef.nx + kernel.nx - 1, coef.ny + kernel.ny - 1);
+template <typename T>
+void ConvolveInto(const Box<T>& coef, const Box<T>& kernel, Box<T>* out_box) {
+  if (coef.Empty() || kernel.Empty()) {
+    out_box->Reset(0, 0, 0, 0);
+    return;
+  }
+  Box<T>& out = *out_box;
+  out.Reset(coef.ix0 + kernel.ix0, coef.iy0 + kernel.iy0, coef.nx + kernel.nx - 1,
+            coef.ny + kernel.ny - 1);
   // The sector kernel is sparse: only the non-zero run of each of its rows costs anything.
   std::vector<int> first(kernel.ny), last(kernel.ny);
   for (int ky = 0; ky < kernel.ny; ++ky) {
-    const double* krow = kernel.v.data() + static_cast<std::size_t>(ky) * kernel.nx;
+    const T* krow = kernel.v.data() + static_cast<std::size_t>(ky) * kernel.nx;
     int a = 0;
     int b = kernel.nx - 1;
-    while (a <= b && krow[a] == 0.0) ++a;
-    while (b >= a && krow[b] == 0.0) --b;
+    while (a <= b && krow[a] == T{0}) ++a;
+    while (b >= a && krow[b] == T{0}) --b;
     first[ky] = a;
     last[ky] = b;
   }
   const int n = coef.nx;
   // Row by row so one source row and one target row stay in L1 across the kernel row.
   for (int cy = 0; cy < coef.ny; ++cy) {
-    const double* __restrict src = coef.v.data() + static_cast<std::size_t>(cy) * n;
+    const T* __restrict src = coef.v.data() + static_cast<std::size_t>(cy) * n;
     for (int ky = 0; ky < kernel.ny; ++ky) {
-      const double* krow = kernel.v.data() + static_cast<std::size_t>(ky) * kernel.nx;
-      double* dst_row = out.v.data() + static_cast<std::size_t>(cy + ky) * out.nx;
+      const T* krow = kernel.v.data() + static_cast<std::size_t>(ky) * kernel.nx;
+      T* dst_row = out.v.data() + static_cast<std::size_t>(cy + ky) * out.nx;
       for (int kx = first[ky]; kx <= last[ky]; ++kx) {
-        const double kv = krow[kx];
-        double* __restrict dst = dst_row + kx;
+        const T kv = krow[kx];
+        T* __restrict dst = dst_row + kx;
         for (int x = 0; x < n; ++x) dst[x] += kv * src[x];
       }
     }
   }
-  return out;
 }
+
+template void ConvolveInto(const Box<float>&, const Box<float>&, Box<float>*);
+template void ConvolveInto(const Box<double>&, const Box<double>&, Box<double>*);
 
 }  // namespace trackcover::sim::coverage_detail

@@ -22,8 +22,20 @@ ProbabilityNodes DistributionNodes(const ScalarDistribution& d, int n);
 // with its four-by-four cubic B-spline weights.
 Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDistribution& speed,
                                double tau, double cell, double node_spacing);
+void DisplacementKernelInto(const ScalarDistribution& heading, const ScalarDistribution& speed,
+                            double tau, double cell, double node_spacing, Box<double>* kernel);
 
-// Full discrete convolution of coefficients with a kernel (boxes add).
-Box<double> Convolve(const Box<double>& coef, const Box<double>& kernel);
+// Full discrete convolution of coefficients with a kernel (boxes add); float for the fast
+// path's many time marginals, double for the beliefs.
+template <typename T>
+void ConvolveInto(const Box<T>& coef, const Box<T>& kernel, Box<T>* out);
+extern template void ConvolveInto(const Box<float>&, const Box<float>&, Box<float>*);
+extern template void ConvolveInto(const Box<double>&, const Box<double>&, Box<double>*);
+template <typename T>
+Box<T> Convolve(const Box<T>& coef, const Box<T>& kernel) {
+  Box<T> out;
+  ConvolveInto(coef, kernel, &out);
+  return out;
+}
 
 }  // namespace trackcover::sim::coverage_detail

@@ -8,7 +8,7 @@
 
 #include "belief_build.hpp"
 #include "coverage_impl.hpp"
-#include "coverage_kernel.hpp"
+#include "coverage_marginal.hpp"
 #include "coverage_spline.hpp"
 #include "trackcover/sim/coverage.hpp"
 
@@ -16,15 +16,15 @@ namespace trackcover::sim {
 namespace {
 
 double SigmaMin(const TargetModel& target) {
-  return std::sqrt(std::max(
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
-          .eigenvalues()
-          .minCoeff(),
-      0.0));
+  return std::sqrt(
+      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
+                   .eigenvalues()
+                   .minCoeff(),
+               0.0));
 }
 
-// Mass (per unit total) below which a time marginal's border rows and columns are dropped.
-constexpr double kMarginalTrimMass = 1e-9;
+// Relative absolute sum of spline coefficients the fast path may drop at box borders.
+constexpr double kFastCoefBudget = 1e-10;
 
 }  // namespace
 
@@ -36,12 +36,12 @@ CoverageSettings CoverageSettings::FromScenario(const Scenario& scenario) {
     r_min = r_min == 0.0 ? sensor.fov_radius : std::min(r_min, sensor.fov_radius);
     r_max = std::max(r_max, sensor.fov_radius);
   }
-  // Five cells per radius keep the disk's edge ramp (fast path) at a fifth of the radius;
+  // Five cells per radius keep the fast path's 2.4-cell disk edge well inside the disk;
   // three per standard deviation keep the spline interpolation of f_X1 at ~1e-4.
   const double by_sigma = SigmaMin(scenario.target) / 3.0;
   s.cell_size = r_min > 0.0 ? std::min(r_min / 5.0, by_sigma) : by_sigma;
-  s.margin = std::max(4.0 * r_max,
-                      0.1 * std::max(scenario.region.Width(), scenario.region.Height()));
+  s.margin =
+      std::max(4.0 * r_max, 0.1 * std::max(scenario.region.Width(), scenario.region.Height()));
   if (scenario.coverage.cell_size) s.cell_size = *scenario.coverage.cell_size;
   if (scenario.coverage.margin) s.margin = *scenario.coverage.margin;
   return s;
@@ -83,34 +83,54 @@ CoverageModel CoverageModel::Build(const TargetModel& target, const Region& regi
   }
 
   const double sigma = SigmaMin(target);
-  impl->exact_node_spacing = settings.exact_node_spacing > 0.0
-                                 ? settings.exact_node_spacing
-                                 : std::max(g.cell, 0.8 * sigma);
+  impl->exact_node_spacing = settings.exact_node_spacing > 0.0 ? settings.exact_node_spacing
+                                                               : std::max(g.cell, 0.7 * sigma);
   impl->coarsening = settings.fast_coarsening > 0 ? std::min(settings.fast_coarsening, 2)
                      : sigma >= 3.0 * g.cell      ? 2
                                                   : 1;
   for (std::size_t j = 0; j < impl->beliefs.size(); ++j) {
-    impl->coarse_coef.push_back(
+    // The fast path tolerates ~1e-7 relative: coefficients are trimmed harder and kept as float.
+    const coverage_detail::Box<double> coef =
         impl->coarsening == 1
-            ? impl->coef[j]
+            ? coverage_detail::TrimmedPrefilter(coverage_detail::ToBox(impl->beliefs[j]), 12,
+                                                kFastCoefBudget)
             : coverage_detail::TrimmedPrefilter(
-                  coverage_detail::DecimateTwice(coverage_detail::ToBox(impl->beliefs[j]))));
+                  coverage_detail::DecimateTwice(coverage_detail::ToBox(impl->beliefs[j])), 12,
+                  kFastCoefBudget);
+    impl->coarse_coef.push_back(coverage_detail::CastBox<float>(coef));
   }
   impl->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return CoverageModel(std::move(impl));
 }
 
-const TargetModel& CoverageModel::Target() const { return impl_->target; }
-const CoverageSettings& CoverageModel::Settings() const { return impl_->settings; }
-const GridGeometry& CoverageModel::Grid() const { return impl_->grid; }
-int CoverageModel::NumIntervals() const { return static_cast<int>(impl_->beliefs.size()); }
-const DensityGrid& CoverageModel::Belief(int j) const { return impl_->beliefs.at(j); }
-const std::vector<BeliefMass>& CoverageModel::MassReport() const { return impl_->mass; }
-double CoverageModel::PrecomputeSeconds() const { return impl_->precompute_seconds; }
+const TargetModel& CoverageModel::Target() const {
+  return impl_->target;
+}
+const CoverageSettings& CoverageModel::Settings() const {
+  return impl_->settings;
+}
+const GridGeometry& CoverageModel::Grid() const {
+  return impl_->grid;
+}
+int CoverageModel::NumIntervals() const {
+  return static_cast<int>(impl_->beliefs.size());
+}
+const DensityGrid& CoverageModel::Belief(int j) const {
+  return impl_->beliefs.at(j);
+}
+const std::vector<BeliefMass>& CoverageModel::MassReport() const {
+  return impl_->mass;
+}
+double CoverageModel::PrecomputeSeconds() const {
+  return impl_->precompute_seconds;
+}
 
 DensityGrid CoverageModel::MarginalDensity(double t) const {
-  return coverage_detail::ToDensityGrid(impl_->grid, coverage_detail::ComputeMarginal(*impl_, t));
+  coverage_detail::MarginalBuilder builder(*impl_);
+  const coverage_detail::Rect r = builder.Compute(t);
+  return coverage_detail::ToDensityGrid(
+      impl_->grid, coverage_detail::SubBox(builder.Values(), r.x0, r.y0, r.x1, r.y1));
 }
 
 namespace coverage_detail {
@@ -127,25 +147,6 @@ IntervalTime LocateTime(const TargetModel& target, double t) {
   t = std::clamp(t, t0, tf);
   const int j = target.IntervalAt(t);
   return {j, std::clamp(t - target.intervals[j].start, 0.0, target.intervals[j].Duration())};
-}
-
-Box<double> ComputeMarginal(const CoverageModel::Impl& model, double t) {
-  const IntervalTime at = LocateTime(model.target, t);
-  const GridGeometry& g = model.grid;
-  if (at.tau == 0.0) return ToBox(model.beliefs[at.j]);
-  const ManeuverInterval& in = model.target.intervals[at.j];
-  const int c = model.coarsening;
-  const double coarse_cell = c * g.cell;
-  const Box<double> kernel =
-      DisplacementKernel(in.heading, in.speed, at.tau, coarse_cell, 0.5 * coarse_cell);
-  Box<double> out = Convolve(model.coarse_coef[at.j], kernel);
-  if (c == 2) {
-    CropToGrid(&out, (g.nx - 1) / 2 + 1, (g.ny - 1) / 2 + 1);
-    out = UpsampleTwice(TrimmedPrefilter(out));
-  }
-  CropToGrid(&out, g.nx, g.ny);
-  TrimBorders(&out, kMarginalTrimMass / g.CellArea());
-  return out;
 }
 
 DensityGrid ToDensityGrid(const GridGeometry& grid, Box<double> box) {

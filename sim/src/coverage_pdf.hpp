@@ -24,6 +24,8 @@ class FastPdf {
   double Low() const { return low_; }
   double High() const { return high_; }
   double Width() const { return high_ - low_; }
+  // The scale on which the density varies: the parent sd, or the support for a uniform.
+  double Scale() const { return kind_ == DistributionKind::kUniform ? high_ - low_ : sd_; }
 
   // Density on the support (the caller guarantees x is in it); uniform: a constant.
   double PdfInside(double x) const {

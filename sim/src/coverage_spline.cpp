@@ -1,5 +1,6 @@
 #include "coverage_spline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -19,15 +20,33 @@ void PrefilterLine(double* c, int n, std::ptrdiff_t stride) {
   for (int k = 0; k < n; ++k) c[k * stride] *= 6.0;
 }
 
-int FloorDiv2(int a) { return a >= 0 ? a / 2 : -((-a + 1) / 2); }
+int FloorDiv2(int a) {
+  return a >= 0 ? a / 2 : -((-a + 1) / 2);
+}
 
 }  // namespace
 
-Box<double> CubicPrefilter(const Box<double>& values, int pad) {
-  Box<double> c = SubBox(values, values.ix0 - pad, values.iy0 - pad, values.ix0 + values.nx + pad,
-                         values.iy0 + values.ny + pad);
-  for (int r = 0; r < c.ny; ++r) PrefilterLine(c.v.data() + static_cast<std::size_t>(r) * c.nx, c.nx, 1);
+template <typename T>
+void CubicPrefilterInto(const Box<T>& values, const Rect& r, int pad, Box<double>* coef) {
+  SubBoxInto(values, Rect{r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad}, coef);
+  // Only the copied rectangle: values outside r count as zero.
+  Box<double>& c = *coef;
+  for (int iy = c.iy0; iy < c.iy0 + c.ny; ++iy) {
+    double* row = c.Row(iy);
+    for (int ix = c.ix0; ix < c.ix0 + c.nx; ++ix) {
+      if (iy < r.y0 || iy >= r.y1 || ix < r.x0 || ix >= r.x1) row[ix - c.ix0] = 0.0;
+    }
+  }
+  for (int k = 0; k < c.ny; ++k)
+    PrefilterLine(c.v.data() + static_cast<std::size_t>(k) * c.nx, c.nx, 1);
   for (int col = 0; col < c.nx; ++col) PrefilterLine(c.v.data() + col, c.ny, c.nx);
+}
+template void CubicPrefilterInto(const Box<float>&, const Rect&, int, Box<double>*);
+template void CubicPrefilterInto(const Box<double>&, const Rect&, int, Box<double>*);
+
+Box<double> CubicPrefilter(const Box<double>& values, int pad) {
+  Box<double> c;
+  CubicPrefilterInto(values, Extent(values), pad, &c);
   return c;
 }
 
@@ -72,8 +91,11 @@ SplineSample EvalCubicSpline(const Box<double>& coef, double u, double v) {
   return out;
 }
 
-Box<double> UpsampleTwice(const Box<double>& cc) {
-  if (cc.Empty()) return Box<double>{};
+void UpsampleTwiceInto(const Box<double>& cc, Box<double>* mid_box, Box<double>* out_box) {
+  if (cc.Empty()) {
+    out_box->Reset(0, 0, 0, 0);
+    return;
+  }
   // Fine node f = 2i + p (p = 0, 1) sees coarse taps i-1 .. i+2 at fraction p / 2.
   static constexpr double kEven[4] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0, 0.0};
   static constexpr double kOdd[4] = {1.0 / 48.0, 23.0 / 48.0, 23.0 / 48.0, 1.0 / 48.0};
@@ -82,7 +104,8 @@ Box<double> UpsampleTwice(const Box<double>& cc) {
   const int fnx = 2 * (cc.nx + 3) - 1;
   const int fny = 2 * (cc.ny + 3) - 1;
   // Pass 1: along x, one fine-x row per coarse row.
-  Box<double> mid = Box<double>::Zeros(fx0, cc.iy0, fnx, cc.ny);
+  Box<double>& mid = *mid_box;
+  mid.Reshape(fx0, cc.iy0, fnx, cc.ny);
   for (int r = 0; r < cc.ny; ++r) {
     const double* src = cc.v.data() + static_cast<std::size_t>(r) * cc.nx;
     double* dst = mid.v.data() + static_cast<std::size_t>(r) * fnx;
@@ -99,21 +122,28 @@ Box<double> UpsampleTwice(const Box<double>& cc) {
     }
   }
   // Pass 2: along y.
-  Box<double> out = Box<double>::Zeros(fx0, fy0, fnx, fny);
+  Box<double>& out = *out_box;
+  out.Reshape(fx0, fy0, fnx, fny);
   for (int k = 0; k < fny; ++k) {
     const int f = fy0 + k;
     const int i = FloorDiv2(f);
     const double* w = (f - 2 * i) == 0 ? kEven : kOdd;
     double* dst = out.v.data() + static_cast<std::size_t>(k) * fnx;
+    bool first = true;  // the first tap in range writes, the others add: no zero-fill needed
     for (int b = 0; b < 4; ++b) {
       const int r = i - 1 + b - cc.iy0;
       if (r < 0 || r >= cc.ny || w[b] == 0.0) continue;
       const double* src = mid.v.data() + static_cast<std::size_t>(r) * fnx;
       const double wb = w[b];
-      for (int x = 0; x < fnx; ++x) dst[x] += wb * src[x];
+      if (first) {
+        for (int x = 0; x < fnx; ++x) dst[x] = wb * src[x];
+        first = false;
+      } else {
+        for (int x = 0; x < fnx; ++x) dst[x] += wb * src[x];
+      }
     }
+    if (first) std::fill(dst, dst + fnx, 0.0);
   }
-  return out;
 }
 
 Box<double> DecimateTwice(const Box<double>& fine) {

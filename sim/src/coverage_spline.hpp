@@ -10,6 +10,11 @@ namespace trackcover::sim::coverage_detail {
 // outside their box. The coefficient box is the value box grown by `pad` nodes per side;
 // pad = 20 leaves a relative error of 0.268^20 ~ 4e-12 from the cut-off tails.
 Box<double> CubicPrefilter(const Box<double>& values, int pad = 20);
+// The same for the values of `values` inside `r`, into a reused box.
+template <typename T>
+void CubicPrefilterInto(const Box<T>& values, const Rect& r, int pad, Box<double>* coef);
+extern template void CubicPrefilterInto(const Box<float>&, const Rect&, int, Box<double>*);
+extern template void CubicPrefilterInto(const Box<double>&, const Rect&, int, Box<double>*);
 
 // Value and gradient (per index unit) of the spline at (u, v) in global index units.
 struct SplineSample {
@@ -39,8 +44,9 @@ inline void CubicWeightDerivatives(double t, double d[4]) {
 }
 
 // Values on the grid of half the spacing (fine node 2i sits on coarse node i) from coarse
-// spline coefficients; the result covers the spline's whole support.
-Box<double> UpsampleTwice(const Box<double>& coarse_coef);
+// spline coefficients, into reused boxes (`mid` is scratch); `out` covers the spline's whole
+// support.
+void UpsampleTwiceInto(const Box<double>& coarse_coef, Box<double>* mid, Box<double>* out);
 
 // Every other node, starting at global index 0: exact for beliefs band-limited well below
 // the coarse Nyquist frequency (the Gaussian x1 makes every belief so).

@@ -14,3 +14,28 @@ add_test(NAME cli.determinism
 add_test(NAME cli.bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:trackcover>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad)
+# Rendering (render/): MP4 and PNG frames of a mission, bad render options, the still figures.
+add_test(NAME cli.render_video
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_video.sh $<TARGET_FILE:trackcover>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/video)
+add_test(NAME cli.render_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_bad_input.sh $<TARGET_FILE:trackcover>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/render_bad)
+add_test(NAME cli.figure
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure.sh $<TARGET_FILE:trackcover>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper_fig4.yaml ${CMAKE_CURRENT_BINARY_DIR}/figure)
+# Monte-Carlo evaluation (tools/cmd_montecarlo.cpp): threads, subsets, kill + resume, bad
+# input, and mpirun -np 2 when Open MPI support was built.
+foreach(mc_test montecarlo_determinism montecarlo_resume montecarlo_bad_input)
+  add_test(NAME cli.${mc_test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${mc_test}.sh $<TARGET_FILE:trackcover>
+                   ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/${mc_test})
+  set_tests_properties(cli.${mc_test} PROPERTIES TIMEOUT 300)
+endforeach()
+if(TRACKCOVER_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.montecarlo_mpi
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_mpi.sh $<TARGET_FILE:trackcover>
+                   ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_mpi ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli.montecarlo_mpi PROPERTIES TIMEOUT 300)
+endif()

@@ -28,7 +28,7 @@ TEST_CASE("an unknown planner names the known ones and the location", "[registry
   scenario.planner.name = "vim2";
   scenario.planner.where = {"s.yaml", 30, 3};
   try {
-    planners::BuiltinPlanners().Create(scenario);
+    planners::BuiltinPlanners().Create(planners::PlanningContext(scenario));
     FAIL("expected an error");
   } catch (const sim::ScenarioError& e) {
     const std::string what = e.what();

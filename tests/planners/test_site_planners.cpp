@@ -160,8 +160,9 @@ TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint",
   for (const char* name : {"grid", "random"}) {
     scenario.planner.name = name;
     scenario.planner.params.clear();
-    auto first = registry.Create(scenario);
-    auto second = registry.Create(scenario);
+    const planners::PlanningContext context(scenario);
+    auto first = registry.Create(context);
+    auto second = registry.Create(context);
     sim::MissionOptions options;
     options.num_targets = 4;
     const auto a = sim::RunMission(scenario, *first, 1234, options);

@@ -45,7 +45,9 @@ inline sim::MissionRecord SmallRecord(int sensors = 2) {
   return r;
 }
 
-inline float Luma(const Rgba& c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
+inline float Luma(const Rgba& c) {
+  return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
+}
 
 inline bool Near(const Rgba& a, const Rgba& b, float tolerance = 3.0f / 255.0f) {
   return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&

@@ -20,9 +20,9 @@ using namespace trackcover::render;
 namespace {
 
 std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("trackcover_test_render_" + name + "_" +
-                                     std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("trackcover_test_render_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -48,11 +48,10 @@ TEST_CASE("the renderer is OSMesa's software rasteriser", "[render][gl]") {
   OffscreenRenderer renderer(64, 48);
   const std::string name = renderer.GlRendererName();
   INFO(name);
-  CHECK((name.find("llvmpipe") != std::string::npos ||
-         name.find("softpipe") != std::string::npos));
+  CHECK((name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos));
 }
 
-TEST_CASE("a vehicle's FoV disk is at its position; background elsewhere", "[render][gl]") {
+TEST_CASE("a vehicle's FoV disk is at its position and background elsewhere", "[render][gl]") {
   const int w = 640, h = 360;
   OffscreenRenderer renderer(w, h);
   const MapStyle style;
@@ -123,7 +122,7 @@ TEST_CASE("PNG frames have the right size and row order", "[render][gl][png]") {
   scene.width = w;
   scene.height = h;
   scene.background = Hex(0x000000);
-  scene.Add(FilledRect{{0, 0, 8, 6}, Hex(0xff0000)});      // top-left
+  scene.Add(FilledRect{{0, 0, 8, 6}, Hex(0xff0000)});                              // top-left
   scene.Add(FilledRect{{w - 8.0f, h - 6.0f, w * 1.0f, h * 1.0f}, Hex(0x0000ff)});  // bottom-right
   const std::filesystem::path dir = TempDir("png");
   WritePng(dir / "frame.png", renderer.Render(scene));
@@ -181,8 +180,8 @@ TEST_CASE("text is drawn where it is anchored", "[render][gl][text]") {
     for (int y = 0; y < image.height; ++y) {
       for (int x = 0; x < image.width; ++x) {
         if (image.Pixel(x, y)[0] > 128) {
-          box = {std::min(box.x0, x * 1.0f), std::min(box.y0, y * 1.0f),
-                 std::max(box.x1, x + 1.0f), std::max(box.y1, y + 1.0f)};
+          box = {std::min(box.x0, x * 1.0f), std::min(box.y0, y * 1.0f), std::max(box.x1, x + 1.0f),
+                 std::max(box.y1, y + 1.0f)};
         }
       }
     }
@@ -195,7 +194,7 @@ TEST_CASE("text is drawn where it is anchored", "[render][gl][text]") {
   Rect box = ink_box(renderer.Render(scene));
   CHECK(box.x0 >= 100);
   CHECK(box.x0 < 110);
-  CHECK(box.y1 <= 101);  // on the baseline, nothing below it
+  CHECK(box.y1 <= 101);                                // on the baseline, nothing below it
   CHECK(box.y0 == Approx(100 - 0.73 * 40).margin(3));  // DejaVu's cap height is 0.73 em
   const float width = box.Width();
 
@@ -205,8 +204,7 @@ TEST_CASE("text is drawn where it is anchored", "[render][gl][text]") {
   CHECK(box.x1 > 190);
   CHECK(box.y0 > 100);  // hangs below a top anchor
 
-  scene.items = {Text{"Hx", {100, 150}, 40, Hex(0xffffff), HAlign::kLeft, VAlign::kBaseline,
-                      true}};
+  scene.items = {Text{"Hx", {100, 150}, 40, Hex(0xffffff), HAlign::kLeft, VAlign::kBaseline, true}};
   box = ink_box(renderer.Render(scene));
   CHECK(box.y1 <= 151);  // reads upwards from the anchor
   CHECK(box.Height() == Approx(width).margin(2));

@@ -129,10 +129,10 @@ TEST_CASE("video frames map to world steps", "[render][timing]") {
   // 50 s at 30 fps over (0, 50] with dt = 0.1: 1500 frames, frame f at t = f / 30.
   const std::vector<int> steps = FrameSteps(0.0, 50.0, 0.1, 30.0);
   REQUIRE(steps.size() == 1500);
-  CHECK(steps.front() == 0);     // t = 1/30 s -> round(0.33)
-  CHECK(steps[2] == 1);          // t = 0.1 s
-  CHECK(steps[14] == 5);         // t = 0.5 s
-  CHECK(steps.back() == 500);    // t = 50 s, the last state
+  CHECK(steps.front() == 0);   // t = 1/30 s -> round(0.33)
+  CHECK(steps[2] == 1);        // t = 0.1 s
+  CHECK(steps[14] == 5);       // t = 0.5 s
+  CHECK(steps.back() == 500);  // t = 50 s, the last state
   CHECK(std::is_sorted(steps.begin(), steps.end()));
   CHECK(FrameSteps(0.0, 1.0, 0.25, 4.0) == std::vector<int>{1, 2, 3, 4});
   CHECK(FrameSteps(2.0, 3.0, 0.5, 2.5).size() == 2);

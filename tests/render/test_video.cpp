@@ -17,9 +17,9 @@ using Catch::Matchers::Contains;
 namespace {
 
 std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("trackcover_test_video_" + name + "_" +
-                                     std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("trackcover_test_video_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -96,8 +96,7 @@ TEST_CASE("bad video options and a missing ffmpeg are refused up front", "[rende
   CHECK_THROWS_AS(VideoEncoder(dir / "a.mp4", slow), std::invalid_argument);
   VideoOptions missing;
   missing.ffmpeg = "/nonexistent/ffmpeg";
-  CHECK_THROWS_WITH(VideoEncoder(dir / "a.mp4", missing),
-                    Contains("Debian package ffmpeg"));
+  CHECK_THROWS_WITH(VideoEncoder(dir / "a.mp4", missing), Contains("Debian package ffmpeg"));
   CHECK_THROWS_AS(CheckFfmpegAvailable("no-such-ffmpeg-binary"), MissingDependencyError);
   CHECK_FALSE(FindExecutable("ffmpeg").empty());
   CHECK(std::filesystem::is_empty(dir));

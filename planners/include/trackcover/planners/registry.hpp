@@ -6,14 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "trackcover/planners/context.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/sim/planner.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 namespace trackcover::planners {
 
+// The context outlives the planner; planners take their shared belief from it.
 using PlannerFactory =
-    std::function<std::unique_ptr<sim::Planner>(const sim::Scenario&, const ParamValues&)>;
+    std::function<std::unique_ptr<sim::Planner>(const PlanningContext&, const ParamValues&)>;
 
 struct PlannerEntry {
   std::string name;
@@ -28,8 +30,10 @@ class PlannerRegistry {
   const PlannerEntry* Find(const std::string& name) const;
   std::vector<std::string> Names() const;
   const std::vector<PlannerEntry>& Entries() const { return entries_; }
-  // The scenario's planner (name and params), validated; unknown name -> ScenarioError.
-  std::unique_ptr<sim::Planner> Create(const sim::Scenario& scenario) const;
+  // The context scenario's planner (name and params), validated; unknown name -> ScenarioError.
+  std::unique_ptr<sim::Planner> Create(const PlanningContext& context) const;
+  // Checks name and parameters without building anything.
+  ParamValues Validate(const sim::Scenario& scenario) const;
 
  private:
   std::vector<PlannerEntry> entries_;

@@ -33,7 +33,6 @@ Scene BuildControlsFigure(const ControlHistory& history, const std::string& titl
                           int height, const MapStyle& style = {});
 
 // Plot rectangles of the two panels (u_x first), for tests.
-std::vector<Mapping> ControlsFigureMappings(const ControlHistory& history, int width,
-                                            int height);
+std::vector<Mapping> ControlsFigureMappings(const ControlHistory& history, int width, int height);
 
 }  // namespace trackcover::render

@@ -8,17 +8,16 @@
 namespace trackcover::render {
 
 struct FrameLayout {
-  Mapping map;      // the region, equal aspect
-  Rect color_bar;   // empty when the frame has no density
+  Mapping map;     // the region, equal aspect
+  Rect color_bar;  // empty when the frame has no density
   Rect legend;
-  Point title;      // baseline start of the title
+  Point title;         // baseline start of the title
   float scale = 1.0f;  // style sizes are multiplied by this
 };
 
 FrameLayout ComputeFrameLayout(int width, int height, const sim::Region& region);
 
 // `style` is given at 720 pixels high; it is scaled to `height`.
-Scene BuildFrameScene(const FrameState& state, int width, int height,
-                      const MapStyle& style = {});
+Scene BuildFrameScene(const FrameState& state, int width, int height, const MapStyle& style = {});
 
 }  // namespace trackcover::render

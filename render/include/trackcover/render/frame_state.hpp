@@ -15,9 +15,10 @@ namespace trackcover::render {
 struct VehicleView {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double fov_radius = 1.0;
-  bool detecting = false;                   // a detection event of this vehicle at this step
-  std::vector<Eigen::Vector2d> trail;       // positions so far, oldest first, ending here
-  std::vector<Eigen::Vector2d> planned;     // where it still means to go; empty if unknown
+  bool detecting = false;                // a detection event of this vehicle at this step
+  bool highlighted = false;              // singled out (Fig. 5's arrow: the Fig. 6 sensor)
+  std::vector<Eigen::Vector2d> trail;    // positions so far, oldest first, ending here
+  std::vector<Eigen::Vector2d> planned;  // where it still means to go; empty if unknown
 };
 
 struct TargetView {
@@ -49,7 +50,7 @@ struct FrameExtras {
 };
 
 // The state after `step` world steps (0..K, clamped).
-FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecord& record,
-                          int step, FrameExtras extras = {});
+FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecord& record, int step,
+                          FrameExtras extras = {});
 
 }  // namespace trackcover::render

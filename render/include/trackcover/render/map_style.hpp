@@ -25,6 +25,7 @@ struct MapStyle {
   Rgba target_track = Hex(0xffffff, 0.80f);
   Rgba detection = Hex(0x76ff03);
   Rgba contact = Hex(0xff9100);
+  Rgba highlight = Hex(0xff1744);
 
   float vehicle_radius = 2.5f;
   float fov_min_radius = 2.0f;  // a FoV smaller than this on screen is drawn this big
@@ -36,6 +37,7 @@ struct MapStyle {
   float target_size = 13.0f;
   float target_track_width = 1.6f;
   float event_size = 8.0f;
+  float highlight_width = 2.0f;
   float title_size = 22.0f;
   float subtitle_size = 15.0f;
   float legend_size = 14.0f;

@@ -112,8 +112,8 @@ class Mapping {
   Mapping() = default;
   Mapping(double world_x0, double world_x1, double world_y0, double world_y1, Rect pixels);
   // The largest rectangle inside `area` with equal x and y scales, centred in it.
-  static Mapping FitEqualAspect(double world_x0, double world_x1, double world_y0,
-                                double world_y1, Rect area);
+  static Mapping FitEqualAspect(double world_x0, double world_x1, double world_y0, double world_y1,
+                                Rect area);
 
   Point ToPixel(double x, double y) const;
   float ScaleX() const { return static_cast<float>(sx_); }  // pixels per world unit

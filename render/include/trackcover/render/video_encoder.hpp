@@ -19,7 +19,7 @@ class VideoError : public std::runtime_error {
 };
 
 struct VideoOptions {
-  int width = 1280;   // even: libx264 with yuv420p needs it
+  int width = 1280;  // even: libx264 with yuv420p needs it
   int height = 720;
   double fps = 30.0;
   std::string ffmpeg = "ffmpeg";  // looked up on PATH unless it holds a '/'

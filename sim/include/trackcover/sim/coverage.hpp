@@ -34,8 +34,9 @@ struct CoverageSettings {
   // spans at least 1.5 coarse cells (the beliefs are then band-limited for the coarse grid).
   int fast_coarsening = 0;
 
-  // scenario.coverage where set; otherwise cell = min(r_min / 5, sigma_min / 3) and
-  // margin = max(4 r_max, 10% of the region's longer side).
+  // scenario.coverage where set; otherwise cell = min(r_min / 5, sigma_min / 3) (sigma_min:
+  // x1's smallest standard deviation) and margin = max(4 r_max, 10% of the region's longer
+  // side).
   static CoverageSettings FromScenario(const Scenario& scenario);
 };
 
@@ -56,7 +57,9 @@ class CoverageModel {
   double PrecomputeSeconds() const;
 
   // P_d for a sensor at s with radius r at time t in [T0, Tf] (eq. 14, the probability that
-  // the target is in the disk at t); optional exact gradient dP_d/ds.
+  // the target is in the disk at t); grad (if given) gets dP_d/ds, the exact derivative of the
+  // value returned. Throws std::out_of_range for t outside [T0, Tf]; r <= 0 or a non-finite s
+  // give 0. Only mass on the grid counts (MassReport says how much left it).
   double ExactPd(double t, const Eigen::Vector2d& s, double r,
                  Eigen::Vector2d* grad = nullptr) const;
 
@@ -66,8 +69,8 @@ class CoverageModel {
                         const std::vector<double>& radii, NetworkPositions* grad = nullptr,
                         std::vector<double>* per_time = nullptr) const;
 
-  // The time-marginal density f_X(t) on the belief grid (heat maps, attractive potentials);
-  // the same computation FastCoverage stores per time.
+  // The time-marginal density f_X(t) on the belief grid (heat maps, attractive potentials),
+  // a few ms per call; FastCoverage::Density is the cheap per-step copy.
   DensityGrid MarginalDensity(double t) const;
 
   struct Impl;
@@ -80,22 +83,28 @@ class CoverageModel {
 
 class FastCoverage {
  public:
-  // Precomputes f_X(t_k) for every time (within [T0, Tf]) on `threads` threads (0: all cores).
+  // Precomputes f_X(t_k) for every time on `threads` threads (0: all cores); the result does
+  // not depend on the thread count. Throws std::out_of_range for a time outside [T0, Tf].
   FastCoverage(const CoverageModel& model, std::vector<double> times, int threads = 1);
 
   int NumTimes() const;
   const std::vector<double>& Times() const;
 
-  // P_d at times[k]: the marginal integrated over the disk with a one-cell linear edge, whose
-  // gradient is exactly that of the value returned.
+  // P_d at times[k]: the marginal integrated over the disk with a smooth edge about 2.4 cells
+  // wide (docs/coverage.md); the gradient is exactly that of the value returned. Meant for
+  // r of at least two cells.
   double Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad = nullptr) const;
 
-  // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n; radii has n entries.
+  // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n (one row per time), radii has n
+  // entries; grad and per_time as in CoverageModel::ExactObjective. Throws
+  // std::invalid_argument on mismatched shapes.
   double Objective(const NetworkPositions& positions, const std::vector<double>& radii,
                    NetworkPositions* grad = nullptr, std::vector<double>* per_time = nullptr) const;
 
+  // The stored f_X(times[k]): sharpened by -(h^2/8) lap f for the disk edge, so its variance is
+  // h^2/4 smaller than MarginalDensity's; fine for heat maps and potentials.
   DensityGrid Density(int k) const;
-  std::size_t MemoryBytes() const;
+  std::size_t MemoryBytes() const;  // the stored marginals (float, one trimmed box per time)
   double PrecomputeSeconds() const;
 
   struct Data;

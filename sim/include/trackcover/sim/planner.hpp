@@ -19,6 +19,15 @@ struct Observation {
   std::span<const DetectionEvent> detections_so_far;
 };
 
+// What a planner says about its own planning, for plan.json and benchmark logs.
+struct PlanReport {
+  int iterations = 0;
+  bool converged = true;                  // reactive planners have nothing to converge
+  double max_constraint_violation = 0.0;  // max (r_i + r_l)^2 - ||s_i - s_l||^2 in its plan, m^2
+  std::vector<double> objective_history;  // J per accepted iteration, where it iterates
+  double plan_seconds = 0.0;              // its own time in Setup, shared precomputation apart
+};
+
 class Planner {
  public:
   virtual ~Planner() = default;
@@ -29,6 +38,7 @@ class Planner {
   virtual void Act(const Observation& observation, std::span<Eigen::Vector2d> controls) = 0;
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
+  virtual PlanReport Report() const { return {}; }
 };
 
 }  // namespace trackcover::sim

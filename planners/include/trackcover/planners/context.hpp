@@ -1,0 +1,41 @@
+#pragma once
+// What planners of one scenario share: the scenario and the per-scenario belief precomputation
+// (the coverage model and the time marginals at the world's steps), built once on first use.
+// Const and thread-safe, so Monte-Carlo workers share one context.
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::planners {
+
+class PlanningContext {
+ public:
+  // `threads` is used only by the one-off precomputation (0: all cores).
+  explicit PlanningContext(const sim::Scenario& scenario, int threads = 1);
+
+  const sim::Scenario& scenario() const { return scenario_; }
+  const sim::CoverageModel& Coverage() const;
+  // f_X(t_k) at the world's step times t_1 .. t_K (index k - 1).
+  const sim::FastCoverage& WorldStepCoverage() const;
+  // f_X at T0 + k (Tf - T0) / steps for k = 1 .. steps (index k - 1): planners' own time grids,
+  // built once per distinct `steps` and shared.
+  const sim::FastCoverage& UniformTimeCoverage(int steps) const;
+  // Time spent building the two above so far (0 if never asked for).
+  double PrecomputeSeconds() const;
+  int threads() const { return threads_; }
+
+ private:
+  sim::Scenario scenario_;
+  int threads_;
+  mutable std::once_flag coverage_once_;
+  mutable std::unique_ptr<sim::CoverageModel> coverage_;
+  mutable std::atomic<bool> coverage_built_{false};
+  mutable std::mutex fast_mutex_;
+  mutable std::map<int, std::unique_ptr<sim::FastCoverage>> fast_by_steps_;
+};
+
+}  // namespace trackcover::planners

@@ -1,0 +1,37 @@
+#pragma once
+// Every planner's objective computed the same way: plan, fly the plan in the world from the
+// initial positions (contacts and all), then J of the flown trajectories at the world's steps.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "trackcover/planners/context.hpp"
+#include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/planner.hpp"
+
+namespace trackcover::planners {
+
+struct FlownPlan {
+  std::vector<double> times;                            // t_0 .. t_K
+  std::vector<std::vector<Eigen::Vector2d>> positions;  // [k][i], k = 0..K
+  std::vector<std::vector<Eigen::Vector2d>> controls;   // [k][i], k = 0..K-1
+  std::vector<double> pd_sum;             // sum_i P_d(i, t_k) for k = 1..K (index k - 1), eq. 14-15
+  double objective = 0.0;                 // J: the mean of pd_sum, the time-average over (T0, Tf]
+  double max_separation_violation = 0.0;  // max over k, i < l of (r_i + r_l)^2 - d_il^2, >= 0
+  int contact_events = 0;
+  sim::PlanReport report;     // the planner's own account
+  double plan_seconds = 0.0;  // Setup time: the planner's own planning
+  double fly_seconds = 0.0;
+};
+
+// Sets up `planner` for `condition` (the context's scenario with this condition's seed and
+// starts) and flies it with no target: every shipped planner ignores detections, so the
+// vehicles' motion does not depend on the target. J uses context.WorldStepCoverage().
+FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
+                  const sim::Scenario& condition);
+
+// max over pairs of (r_i + r_l)^2 - ||s_i - s_l||^2 clipped at 0, by a sweep over x.
+double MaxSeparationViolation(const std::vector<Eigen::Vector2d>& positions,
+                              const std::vector<double>& radii);
+
+}  // namespace trackcover::planners

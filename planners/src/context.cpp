@@ -1,0 +1,46 @@
+#include "trackcover/planners/context.hpp"
+
+#include <algorithm>
+
+namespace trackcover::planners {
+
+PlanningContext::PlanningContext(const sim::Scenario& scenario, int threads)
+    : scenario_(scenario), threads_(threads) {}
+
+const sim::CoverageModel& PlanningContext::Coverage() const {
+  std::call_once(coverage_once_, [this] {
+    coverage_ = std::make_unique<sim::CoverageModel>(sim::CoverageModel::Build(scenario_));
+    coverage_built_.store(true, std::memory_order_release);
+  });
+  return *coverage_;
+}
+
+const sim::FastCoverage& PlanningContext::WorldStepCoverage() const {
+  return UniformTimeCoverage(scenario_.NumSteps());
+}
+
+const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
+  const sim::CoverageModel& model = Coverage();
+  std::lock_guard lock(fast_mutex_);
+  std::unique_ptr<sim::FastCoverage>& slot = fast_by_steps_[steps];
+  if (!slot) {
+    std::vector<double> times;
+    times.reserve(steps);
+    const double dt = (scenario_.tf - scenario_.t0) / steps;
+    for (int k = 1; k <= steps; ++k) times.push_back(std::min(scenario_.tf, scenario_.t0 + k * dt));
+    slot = std::make_unique<sim::FastCoverage>(model, std::move(times), threads_);
+  }
+  return *slot;
+}
+
+double PlanningContext::PrecomputeSeconds() const {
+  double seconds = 0.0;
+  {
+    std::lock_guard lock(fast_mutex_);
+    for (const auto& [steps, fast] : fast_by_steps_) seconds += fast->PrecomputeSeconds();
+  }
+  if (coverage_built_.load(std::memory_order_acquire)) seconds += coverage_->PrecomputeSeconds();
+  return seconds;
+}
+
+}  // namespace trackcover::planners

@@ -1,0 +1,306 @@
+#include "direct_nlp.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+namespace trackcover::planners {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// One pair of vehicles at one step whose separation is an explicit constraint.
+struct PairStep {
+  int k;  // 0-based row: time t_{k+1}
+  int i;
+  int l;
+  bool operator<(const PairStep& o) const { return std::tie(k, i, l) < std::tie(o.k, o.i, o.l); }
+};
+
+class DirectNlp : public Ipopt::TNLP {
+ public:
+  DirectNlp(const ControlProblem& problem, const sim::FastCoverage& coverage, int first_step,
+            std::span<const Eigen::VectorXd> initial_states, const ControlPlan& guess,
+            std::vector<PairStep> pairs)
+      : problem_(problem),
+        coverage_(coverage),
+        first_step_(first_step),
+        initial_(initial_states.begin(), initial_states.end()),
+        guess_(guess),
+        pairs_(std::move(pairs)) {
+    const int n = problem.NumVehicles();
+    offset_.resize(n + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      const int nx = problem.Dynamics(i).ad.rows();
+      offset_[i + 1] = offset_[i] + problem.NumSteps() * (nx + 2);
+    }
+  }
+
+  ControlPlan solution;
+  int iterations = 0;
+  bool solved = false;
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    const int vehicles = problem_.NumVehicles();
+    const int steps = problem_.NumSteps();
+    n = offset_[vehicles];
+    m = 0;
+    nnz_jac_g = 0;
+    for (int i = 0; i < vehicles; ++i) {
+      const int nx = Nx(i);
+      m += steps * nx;
+      // Row block k: I on s_{k+1}, -A_d on s_k (k > 0), -B_d on u_k.
+      nnz_jac_g += steps * (nx + 2 * nx) + (steps - 1) * nx * nx;
+    }
+    m += static_cast<Index>(pairs_.size());
+    nnz_jac_g += 4 * static_cast<Index>(pairs_.size());
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    std::fill(x_l, x_l + n, -2e19);
+    std::fill(x_u, x_u + n, 2e19);
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      for (int k = 0; k < problem_.NumSteps(); ++k) {
+        for (int c = 0; c < 2; ++c) {
+          x_l[U(i, k) + c] = -1.0;
+          x_u[U(i, k) + c] = 1.0;
+        }
+      }
+    }
+    const Index dynamics_rows = m - static_cast<Index>(pairs_.size());
+    std::fill(g_l, g_l + dynamics_rows, 0.0);
+    std::fill(g_u, g_u + dynamics_rows, 0.0);
+    std::fill(g_l + dynamics_rows, g_l + m, -2e19);
+    std::fill(g_u + dynamics_rows, g_u + m, 0.0);
+    return true;
+  }
+
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      const sim::DiscreteDynamics& d = problem_.Dynamics(i);
+      Eigen::VectorXd s = initial_[i];
+      for (int k = 0; k < problem_.NumSteps(); ++k) {
+        x[U(i, k)] = guess_[k][i].x();
+        x[U(i, k) + 1] = guess_[k][i].y();
+        s = d.ad * s + d.bd * guess_[k][i];
+        for (int c = 0; c < Nx(i); ++c) x[S(i, k) + c] = s[c];
+      }
+    }
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& value) override {
+    value = -Objective(x, nullptr);
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    std::fill(grad, grad + n, 0.0);
+    Objective(x, grad);
+    for (Index j = 0; j < n; ++j) grad[j] = -grad[j];
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    Index row = 0;
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      const sim::DiscreteDynamics& d = problem_.Dynamics(i);
+      const int nx = Nx(i);
+      for (int k = 0; k < problem_.NumSteps(); ++k) {
+        const Eigen::Map<const Eigen::VectorXd> next(x + S(i, k), nx);
+        const Eigen::VectorXd previous =
+            k == 0 ? initial_[i]
+                   : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x + S(i, k - 1), nx));
+        const Eigen::Map<const Eigen::Vector2d> u(x + U(i, k));
+        const Eigen::VectorXd residual = next - d.ad * previous - d.bd * u;
+        for (int c = 0; c < nx; ++c) g[row++] = residual[c];
+      }
+    }
+    for (const PairStep& p : pairs_) {
+      const double r = problem_.Radii()[p.i] + problem_.Radii()[p.l];
+      g[row++] = r * r - (Position(x, p.i, p.k) - Position(x, p.l, p.k)).squaredNorm();
+    }
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    Index e = 0;
+    Index row = 0;
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      const sim::DiscreteDynamics& d = problem_.Dynamics(i);
+      const int nx = Nx(i);
+      for (int k = 0; k < problem_.NumSteps(); ++k) {
+        for (int c = 0; c < nx; ++c, ++row) {
+          auto put = [&](Index col, double v) {
+            if (values == nullptr) {
+              rows[e] = row;
+              cols[e] = col;
+            } else {
+              values[e] = v;
+            }
+            ++e;
+          };
+          put(S(i, k) + c, 1.0);
+          if (k > 0) {
+            for (int q = 0; q < nx; ++q) put(S(i, k - 1) + q, -d.ad(c, q));
+          }
+          put(U(i, k), -d.bd(c, 0));
+          put(U(i, k) + 1, -d.bd(c, 1));
+        }
+      }
+    }
+    for (const PairStep& p : pairs_) {
+      const Eigen::Vector2d diff =
+          values == nullptr ? Eigen::Vector2d::Zero()
+                            : Eigen::Vector2d(Position(x, p.i, p.k) - Position(x, p.l, p.k));
+      const Index cols_of[4] = {S(p.i, p.k), S(p.i, p.k) + 1, S(p.l, p.k), S(p.l, p.k) + 1};
+      const double vals[4] = {-2 * diff.x(), -2 * diff.y(), 2 * diff.x(), 2 * diff.y()};
+      for (int q = 0; q < 4; ++q, ++e) {
+        if (values == nullptr) {
+          rows[e] = row;
+          cols[e] = cols_of[q];
+        } else {
+          values[e] = vals[q];
+        }
+      }
+      ++row;
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    solved = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+    solution.assign(problem_.NumSteps(), std::vector<Eigen::Vector2d>(problem_.NumVehicles()));
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      for (int k = 0; k < problem_.NumSteps(); ++k) {
+        solution[k][i] = Eigen::Vector2d(x[U(i, k)], x[U(i, k) + 1]).cwiseMax(-1.0).cwiseMin(1.0);
+      }
+    }
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iteration, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations = iteration;
+    return true;
+  }
+
+ private:
+  int Nx(int i) const { return static_cast<int>(problem_.Dynamics(i).ad.rows()); }
+  // Vehicle i's block: per step k, its state s_{k+1} (nx) then its control u_k (2).
+  Index S(int i, int k) const { return offset_[i] + k * (Nx(i) + 2); }
+  Index U(int i, int k) const { return S(i, k) + Nx(i); }
+  Eigen::Vector2d Position(const Number* x, int i, int k) const {
+    return {x[S(i, k)], x[S(i, k) + 1]};
+  }
+
+  // Phi without the penalty: (1/K) sum_k [sum_i P_d - alpha |u_k|^2]; adds dPhi/dx to grad.
+  double Objective(const Number* x, Number* grad) const {
+    const int steps = problem_.NumSteps();
+    const double inv_k = 1.0 / steps;
+    double total = 0.0;
+    for (int i = 0; i < problem_.NumVehicles(); ++i) {
+      const double r = problem_.Radii()[i];
+      for (int k = 0; k < steps; ++k) {
+        Eigen::Vector2d g;
+        total += coverage_.Pd(first_step_ + k, Position(x, i, k), r, grad ? &g : nullptr);
+        const Eigen::Vector2d u(x[U(i, k)], x[U(i, k) + 1]);
+        total -= problem_.Alpha() * u.squaredNorm();
+        if (grad) {
+          grad[S(i, k)] += inv_k * g.x();
+          grad[S(i, k) + 1] += inv_k * g.y();
+          grad[U(i, k)] -= inv_k * 2.0 * problem_.Alpha() * u.x();
+          grad[U(i, k) + 1] -= inv_k * 2.0 * problem_.Alpha() * u.y();
+        }
+      }
+    }
+    return inv_k * total;
+  }
+
+  const ControlProblem& problem_;
+  const sim::FastCoverage& coverage_;
+  int first_step_;
+  std::vector<Eigen::VectorXd> initial_;
+  const ControlPlan& guess_;
+  std::vector<PairStep> pairs_;
+  std::vector<Index> offset_;
+};
+
+// Pair-steps within `slack` metres of touching in the rollout of `u`.
+std::set<PairStep> NearPairs(const ControlProblem& problem, const ControlPlan& u, double slack) {
+  const sim::NetworkPositions positions = problem.Rollout(u);
+  std::set<PairStep> pairs;
+  const int n = problem.NumVehicles();
+  for (int k = 0; k < problem.NumSteps(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      for (int l = i + 1; l < n; ++l) {
+        const double reach = problem.Radii()[i] + problem.Radii()[l] + slack;
+        if ((positions[k][i] - positions[k][l]).squaredNorm() < reach * reach) {
+          pairs.insert({k, i, l});
+        }
+      }
+    }
+  }
+  return pairs;
+}
+
+}  // namespace
+
+DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initial,
+                         const DirectSettings& settings) {
+  DirectResult result;
+  result.controls = initial;
+  // Constraint generation: start with the pairs that come near in the guess, add every pair
+  // the solution violates, re-solve from it; all pairs stay feasible at the end.
+  std::set<PairStep> pairs = NearPairs(problem, initial, 2.0);
+  // P_d gradients are ~1e-4: unscaled, Ipopt would call the start optimal (its dual
+  // infeasibility already under tol). Scale the objective so its largest gradient is ~1.
+  ControlPlan grad;
+  problem.Evaluate(initial, SeparationMultipliers{}, &grad);
+  double grad_max = 0.0;
+  for (const auto& row : grad) {
+    for (const Eigen::Vector2d& g : row) grad_max = std::max(grad_max, g.cwiseAbs().maxCoeff());
+  }
+  const double objective_scale = grad_max > 0.0 ? std::clamp(1.0 / grad_max, 1.0, 1e8) : 1.0;
+  for (int round = 0; round < settings.max_constraint_rounds; ++round) {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", 0);
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+    app->Options()->SetNumericValue("tol", settings.tolerance);
+    app->Options()->SetStringValue("mu_strategy", "adaptive");
+    app->Options()->SetNumericValue("obj_scaling_factor", objective_scale);
+    if (app->Initialize() != Ipopt::Solve_Succeeded) break;
+    auto* nlp =
+        new DirectNlp(problem, problem.Coverage(), problem.FirstStep(), problem.InitialStates(),
+                      result.controls, std::vector<PairStep>(pairs.begin(), pairs.end()));
+    Ipopt::SmartPtr<Ipopt::TNLP> handle = nlp;
+    app->OptimizeTNLP(handle);
+    result.iterations += nlp->iterations;
+    result.converged = nlp->solved;
+    result.separation_constraints = static_cast<int>(pairs.size());
+    if (!nlp->solution.empty()) result.controls = nlp->solution;
+    result.objective_history.push_back(
+        problem.Evaluate(result.controls, SeparationMultipliers{}).merit);
+    const std::set<PairStep> violated = NearPairs(problem, result.controls, 0.0);
+    const std::size_t before = pairs.size();
+    pairs.insert(violated.begin(), violated.end());
+    if (pairs.size() == before) break;
+  }
+  return result;
+}
+
+}  // namespace trackcover::planners

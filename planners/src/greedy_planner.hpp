@@ -1,0 +1,46 @@
+#pragma once
+// `greedy` (paper ref. [24], Howard, Mataric & Sukhatme 2002): n fixed sites placed one at a
+// time by greedy_placement.hpp, then reached from the initial positions under the dynamics by
+// the same saturated LQR as grid and random (site_tracking.hpp).
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "greedy_placement.hpp"
+#include "site_tracking.hpp"
+#include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/planner.hpp"
+
+namespace trackcover::planners {
+
+class GreedyPlanner : public sim::Planner {
+ public:
+  // The first Setup precomputes the candidates' coverage from the context (which outlives the
+  // planner); later Setups, e.g. other initial conditions, only place.
+  GreedyPlanner(const PlanningContext& context, GreedyOptions options);
+  std::string Name() const override { return "greedy"; }
+  void Setup(const sim::Scenario& scenario,
+             std::span<const Eigen::VectorXd> initial_states) override;
+  void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
+  std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
+  sim::PlanReport Report() const override { return report_; }
+
+  const GreedyPlacement& Placement() const { return placement_; }
+  const std::vector<Eigen::Vector2d>& AssignedSites() const { return assigned_sites_; }
+
+ private:
+  const PlanningContext& context_;
+  GreedyOptions options_;
+  std::optional<GreedyPrecomputation> precomputation_;
+  GreedyPlacement placement_;
+  std::vector<SiteTracker> trackers_;
+  std::vector<Eigen::Vector2d> assigned_sites_;        // per vehicle
+  std::vector<std::vector<Eigen::Vector2d>> planned_;  // contact-free rollout, per vehicle
+  sim::PlanReport report_;
+};
+
+PlannerEntry GreedyPlannerEntry();
+
+}  // namespace trackcover::planners

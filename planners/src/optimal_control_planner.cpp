@@ -1,0 +1,197 @@
+#include "optimal_control_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/world.hpp"
+
+namespace trackcover::planners {
+
+std::vector<ParamDecl> OptimalControlParams() {
+  return {
+      {"steps",
+       ParamType::kInt,
+       "0",
+       0.0,
+       1e6,
+       {},
+       "K, control intervals over the horizon; must divide the world's steps (0: the largest "
+       "divisor of the world's steps not above 100)"},
+      {"alpha",
+       ParamType::kDouble,
+       "0.0001",
+       0.0,
+       1e6,
+       {},
+       "control weight alpha of eq. 17 (Phi = J - (1/K) sum alpha |u|^2)"},
+      {"init",
+       ParamType::kChoice,
+       "greedy",
+       std::nullopt,
+       std::nullopt,
+       {"greedy", "grid", "random", "potential", "zero"},
+       "initial guess: the controls a baseline flies from the same starts, or u = 0"},
+      {"feedback_weight",
+       ParamType::kDouble,
+       "0.001",
+       1e-9,
+       1e6,
+       {},
+       "LQR control weight of the feedback that tracks the plan when contacts push a vehicle"},
+      {"replan_period",
+       ParamType::kDouble,
+       "0",
+       0.0,
+       1e9,
+       {},
+       "receding horizon: re-plan from the observed states every this many seconds (0: never)"},
+  };
+}
+
+int OptimalControlPlanner::PlanSteps(const sim::Scenario& scenario, const ParamValues& values) {
+  const int world_steps = scenario.NumSteps();
+  int steps = values.Int("steps");
+  if (steps == 0) {
+    steps = std::min(world_steps, 100);
+    while (world_steps % steps != 0) --steps;
+  }
+  if (world_steps % steps != 0) {
+    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+                             "steps = " + std::to_string(steps) + " must divide the world's " +
+                                 std::to_string(world_steps) +
+                                 " steps (each control is held for whole world steps)");
+  }
+  const std::string& init = values.Choice("init");
+  if (init != "zero" && BuiltinPlanners().Find(init) == nullptr) {
+    throw sim::ScenarioError(scenario.planner.where, "planner.params.init",
+                             "initial-guess planner '" + init + "' is not registered");
+  }
+  return steps;
+}
+
+OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningContext& context,
+                                             const ParamValues& values, PlanOptimiser optimiser)
+    : name_(std::move(name)),
+      context_(context),
+      optimiser_(std::move(optimiser)),
+      alpha_(values.Double("alpha")),
+      init_(values.Choice("init")),
+      feedback_weight_(values.Double("feedback_weight")),
+      replan_period_(values.Double("replan_period")) {
+  plan_steps_ = PlanSteps(context.scenario(), values);
+  hold_ = context.scenario().NumSteps() / plan_steps_;
+  if (replan_period_ > 0.0) {
+    // Re-plan only on the planner grid, so the remaining horizon reuses its time marginals.
+    const int world =
+        std::max(1, static_cast<int>(std::lround(replan_period_ / context.scenario().time_step)));
+    replan_every_ = ((world + hold_ - 1) / hold_) * hold_;
+  }
+}
+
+ControlPlan OptimalControlPlanner::InitialGuess(
+    const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states) const {
+  const int n = scenario.NumSensors();
+  ControlPlan plan(plan_steps_, std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
+  if (init_ == "zero") return plan;
+  // Fly the baseline in the world from the same starts and hold its controls' block means.
+  const PlannerRegistry registry = BuiltinPlanners();
+  const PlannerEntry& entry = *registry.Find(init_);
+  std::unique_ptr<sim::Planner> baseline =
+      entry.make(context_, ValidateParams(init_, entry.params, {}));
+  std::vector<Eigen::Vector2d> starts;
+  for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
+  sim::World world(scenario, starts, {});
+  baseline->Setup(scenario, world.state().vehicle_states);
+  while (!world.Done()) {
+    const int k = world.state().step;
+    world.Step(*baseline);
+    for (int i = 0; i < n; ++i) plan[k / hold_][i] += world.state().last_controls[i] / hold_;
+  }
+  return plan;
+}
+
+double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
+                                             std::span<const Eigen::VectorXd> states, int from_step,
+                                             const ControlPlan& plan) const {
+  const sim::FastCoverage& coverage = context_.WorldStepCoverage();
+  const int world_steps = scenario.NumSteps();
+  double total = 0.0;
+  for (int i = 0; i < scenario.NumSensors(); ++i) {
+    const sim::DiscreteDynamics d =
+        sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
+    Eigen::VectorXd s = states[i];
+    for (int k = from_step; k < world_steps; ++k) {
+      s = d.ad * s + d.bd * plan[(k - from_step) / hold_][i];
+      total += coverage.Pd(k, s.head<2>(), scenario.sensors[i].fov_radius);
+    }
+  }
+  return total / world_steps;
+}
+
+ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
+                                        std::span<const Eigen::VectorXd> states,
+                                        int first_plan_step, ControlPlan initial) {
+  const sim::FastCoverage& coverage = context_.UniformTimeCoverage(plan_steps_);
+  const ControlProblem problem(scenario, states, coverage, first_plan_step,
+                               plan_steps_ - first_plan_step, alpha_);
+  OptimisedPlan result = optimiser_(problem, initial);
+  report_.iterations += result.iterations;
+  report_.converged = result.converged;
+  report_.objective_history.insert(report_.objective_history.end(),
+                                   result.objective_history.begin(),
+                                   result.objective_history.end());
+  const int from_step = first_plan_step * hold_;
+  const double start_j = WorldObjective(scenario, states, from_step, initial);
+  const double final_j = WorldObjective(scenario, states, from_step, result.controls);
+  const double start_violation = problem.MaxViolation(problem.Rollout(initial));
+  const double final_violation = problem.MaxViolation(problem.Rollout(result.controls));
+  // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
+  // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
+  // violation is what max_constraint_violation reports.
+  if (final_j < start_j) {
+    report_.max_constraint_violation = start_violation;
+    return initial;
+  }
+  report_.max_constraint_violation = final_violation;
+  return result.controls;
+}
+
+void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
+                                  std::span<const Eigen::VectorXd> initial_states) {
+  const auto start = std::chrono::steady_clock::now();
+  // Shared precomputation first, so plan_seconds is the planner's own time only.
+  context_.UniformTimeCoverage(plan_steps_);
+  context_.WorldStepCoverage();
+  const auto own = std::chrono::steady_clock::now();
+  scenario_ = scenario;
+  report_ = {};
+  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states));
+  tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
+  report_.plan_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
+  (void)start;
+}
+
+void OptimalControlPlanner::Act(const sim::Observation& observation,
+                                std::span<Eigen::Vector2d> controls) {
+  const int k = observation.step;
+  if (replan_every_ > 0 && k > 0 && k % replan_every_ == 0) {
+    const int first = k / hold_;
+    ControlPlan tail(plan_.begin() + first, plan_.end());
+    const ControlPlan replanned =
+        Plan(scenario_, observation.vehicle_states, first, std::move(tail));
+    std::copy(replanned.begin(), replanned.end(), plan_.begin() + first);
+    tracker_.Replace(k, observation.vehicle_states, replanned);
+  }
+  for (std::size_t i = 0; i < controls.size(); ++i) {
+    controls[i] = tracker_.Control(k, static_cast<int>(i), observation.vehicle_states[i]);
+  }
+}
+
+std::vector<Eigen::Vector2d> OptimalControlPlanner::PlannedPath(int vehicle) const {
+  return tracker_.PlannedPath(vehicle);
+}
+
+}  // namespace trackcover::planners

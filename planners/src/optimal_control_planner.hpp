@@ -1,0 +1,69 @@
+#pragma once
+// What the open-loop optimal-control planners (vim, direct) share: the planner time grid, the
+// initial guess from a baseline's flown controls, the acceptance check against the start, and
+// flying the plan in the closed loop through PlanTracker (with optional re-planning).
+#include <functional>
+#include <string>
+
+#include "control_problem.hpp"
+#include "plan_tracker.hpp"
+#include "trackcover/planners/context.hpp"
+#include "trackcover/planners/params.hpp"
+#include "trackcover/sim/planner.hpp"
+
+namespace trackcover::planners {
+
+struct OptimisedPlan {
+  ControlPlan controls;
+  int iterations = 0;
+  bool converged = false;
+  std::vector<double> objective_history;
+};
+
+// Solves the problem from an initial guess.
+using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
+
+class OptimalControlPlanner : public sim::Planner {
+ public:
+  // Reads the shared parameters declared by OptimalControlParams().
+  OptimalControlPlanner(std::string name, const PlanningContext& context, const ParamValues& values,
+                        PlanOptimiser optimiser);
+  // The planner-grid K for these parameters; throws ScenarioError for an unusable choice.
+  // Factories call it before constructing, so a bad parameter fails early.
+  static int PlanSteps(const sim::Scenario& scenario, const ParamValues& values);
+  std::string Name() const override { return name_; }
+  void Setup(const sim::Scenario& scenario,
+             std::span<const Eigen::VectorXd> initial_states) override;
+  void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
+  std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
+  sim::PlanReport Report() const override { return report_; }
+
+ private:
+  ControlPlan InitialGuess(const sim::Scenario& scenario,
+                           std::span<const Eigen::VectorXd> initial_states) const;
+  // J of a plan flown without contacts, at the world's steps from `from_step` to K.
+  double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
+                        int from_step, const ControlPlan& plan) const;
+  ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
+                   int first_plan_step, ControlPlan initial);
+
+  std::string name_;
+  const PlanningContext& context_;
+  PlanOptimiser optimiser_;
+  int plan_steps_ = 0;
+  int hold_ = 1;
+  double alpha_ = 0.0;
+  std::string init_;
+  double feedback_weight_ = 1e-3;
+  double replan_period_ = 0.0;
+  int replan_every_ = 0;  // world steps; 0 = never
+  sim::Scenario scenario_;
+  ControlPlan plan_;  // the whole horizon, planner grid
+  PlanTracker tracker_;
+  sim::PlanReport report_;
+};
+
+// steps, alpha, init, feedback_weight, replan_period.
+std::vector<ParamDecl> OptimalControlParams();
+
+}  // namespace trackcover::planners

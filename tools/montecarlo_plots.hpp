@@ -1,0 +1,25 @@
+#pragma once
+// fig8.png and fig7.png through gnuplot (Debian's gnuplot-nox, pngcairo terminal). The data and
+// the script of each figure are written atomically into DIR/plots/ (re-run `gnuplot fig8.gp`
+// there to restyle), gnuplot renders to a temporary name and the PNG is renamed into DIR. The
+// same data give the same PNG bytes with the same gnuplot, cairo and fonts.
+#include <filesystem>
+#include <vector>
+
+#include "trackcover/planners/montecarlo.hpp"
+#include "trackcover/planners/montecarlo_journal.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::tools {
+
+// Throws UsageError naming gnuplot-nox when no gnuplot is on PATH (checked before a run).
+void CheckGnuplotAvailable();
+
+// Fig. 8: mean and mean +- 3 SD over the conditions of metric 1 and metric 3. Fig. 7: every
+// planner on condition `example` alone (metrics 1 and 2, and metric 3).
+void WriteMonteCarloPlots(const std::filesystem::path& dir, const sim::Scenario& scenario,
+                          const planners::JournalHeader& header,
+                          const std::vector<planners::PlannerSummary>& summaries,
+                          const planners::ConditionOutcome& example);
+
+}  // namespace trackcover::tools

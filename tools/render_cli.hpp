@@ -1,0 +1,51 @@
+#pragma once
+// Rendering options shared by `run --video/--frames` and `figure`: checked before any work
+// (exit 2), then the frame loop that turns a mission record into an MP4 and/or PNG frames.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "trackcover/render/density_grid.hpp"
+#include "trackcover/sim/mission.hpp"
+#include "trackcover/sim/planner.hpp"
+#include "trackcover/sim/scenario.hpp"
+
+namespace trackcover::tools {
+
+struct FrameSize {
+  int width = 1280;
+  int height = 720;
+};
+
+// "WxH" with 16 <= W, H <= 8192; `even` adds libx264's need for even sizes.
+FrameSize ParseFrameSize(const std::string& text, bool even);
+
+// The pdf of the target's position at time t, or nothing to draw no heat map.
+using DensitySource = std::function<std::optional<render::DensityGrid>(double)>;
+
+struct VideoRequest {
+  std::string video;   // MP4 path, empty for none
+  std::string frames;  // PNG directory, empty for none
+  double fps = 30.0;
+  std::string size = "1280x720";
+  bool force = false;
+  bool Wanted() const { return !video.empty() || !frames.empty(); }
+};
+
+// Throws UsageError for bad values, an unwritable destination, an existing output (without
+// force), a missing ffmpeg (naming its package) or a missing font. Touches nothing.
+void CheckVideoRequest(const VideoRequest& request);
+
+// Renders frames f = 1..N at t = T0 + f / fps (render::FrameSteps), with the planner's
+// intended paths and, if `density` is set, the pdf heat map. Shows progress on a terminal.
+void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord& record,
+                        const sim::Planner& planner, const VideoRequest& request,
+                        const DensitySource& density);
+
+// Fails with UsageError unless `path`'s directory exists and is writable (a file to write).
+void CheckWritableParent(const std::filesystem::path& path, const std::string& option);
+// Fails with UsageError unless `dir` could be made with its parents (a directory to make).
+void CheckCreatableDirectory(const std::filesystem::path& dir, const std::string& option);
+
+}  // namespace trackcover::tools

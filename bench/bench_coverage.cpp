@@ -3,6 +3,7 @@
 // same 1% accuracy. Run: build/bin/bench_coverage
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -15,6 +16,11 @@ using namespace trackcover;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The machine is shared: short repetitions and their minimum show the uncontended cost.
+double Min(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
 
 const sim::Scenario& Paper() {
   static const sim::Scenario scenario =
@@ -75,7 +81,13 @@ void BM_Precompute(benchmark::State& state) {
   state.counters["total_s"] = (build + fast) / n;
   state.counters["memory_MB"] = static_cast<double>(bytes) / 1e6;
 }
-BENCHMARK(BM_Precompute)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Precompute)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(4)
+    ->ComputeStatistics("min", Min);
 
 void BM_FastObjective(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -93,7 +105,19 @@ void BM_FastObjective(benchmark::State& state) {
       static_cast<double>(n) * fast.NumTimes(),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_FastObjective)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastObjective)
+    ->Arg(20)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10)
+    ->Repetitions(15)
+    ->ComputeStatistics("min", Min);
+BENCHMARK(BM_FastObjective)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->Repetitions(5)
+    ->ComputeStatistics("min", Min);
 
 // One P_d with its gradient at the default grid, cycling over points in all five intervals
 // (r = 5 m as in Fig. 5, and r = 15 m).
@@ -110,7 +134,13 @@ void BM_ExactPd(benchmark::State& state) {
     k = (k + 1) % times.size();
   }
 }
-BENCHMARK(BM_ExactPd)->Arg(5)->Arg(15)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ExactPd)
+    ->Arg(5)
+    ->Arg(15)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(110)
+    ->Repetitions(10)
+    ->ComputeStatistics("min", Min);
 
 // Equal accuracy: sampling needs N = (1 - p) / (p 0.01^2) tracks for a 1% standard error.
 // Exact, fast and a batch of sampled tracks are timed in the same loop, so the ratios hold
@@ -155,7 +185,11 @@ void BM_SamplingAtEqualAccuracy(benchmark::State& state) {
   state.counters["sampling_over_exact"] = sampling_s / (exact_s / n);
   state.counters["sampling_over_fast"] = sampling_s / (fast_s / n);
 }
-BENCHMARK(BM_SamplingAtEqualAccuracy)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_SamplingAtEqualAccuracy)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10)
+    ->Repetitions(3)
+    ->ComputeStatistics("min", Min);
 
 }  // namespace
 

@@ -23,6 +23,7 @@ add_library(trackcover_sim
   src/coverage_model.cpp
   src/coverage_quadrature.cpp
   src/coverage_spline.cpp
+  src/coverage_stencil.cpp
 )
 target_include_directories(trackcover_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -30,13 +30,16 @@ cmake --build build -j "$jobs"
 
 case "$mode" in
   main)
-    echo "== main job: closed-loop mission on the default scenario"
-    build/bin/trackcover run scenarios/paper_fig5.yaml --out out/paper_fig5 --force
-    # The paper reproduction (Section V, Fig. 7-8): every registered planner from 100 random
-    # initial conditions, 5000 sampled tracks each (docs/montecarlo.md).
-    echo "== main job: Monte-Carlo evaluation of every planner (Section V)"
-    build/bin/trackcover montecarlo scenarios/paper_fig5.yaml --planners all \
-      --initial-conditions 100 --targets 5000 --out out/paper_fig5/montecarlo --force
+    # The paper reproduction (Section V, Fig. 7-8): the paper's five planners from 20 random
+    # initial conditions, 2000 sampled tracks each, in a few minutes on 2 cores. The paper's
+    # N = 100 is the same command with --initial-conditions 100 (README, Reproduction).
+    echo "== main job: Monte-Carlo evaluation of the paper's planners (Section V)"
+    build/bin/trackcover montecarlo scenarios/paper_fig5.yaml \
+      --planners vim,potential,greedy,grid,random --initial-conditions 20 --targets 2000 \
+      --out out/paper_fig5/montecarlo --force
+    echo "== main job: video of the VIM mission"
+    build/bin/trackcover run scenarios/paper_fig5.yaml --planner vim --out out/paper_fig5/vim_mission \
+      --video out/paper_fig5/vim_mission.mp4 --force
     ;;
   test)
     echo "== test suite"

@@ -17,6 +17,9 @@ constexpr double kBlockSeconds = 0.5;
 // Arrival means within this fraction of the smallest FoV radius of the site.
 constexpr double kArrivalTolerance = 0.2;
 constexpr int kMaxRefineEvaluations = 400;
+// Arrival tables span +-(region size) with this many intervals per half-axis (9.4 m on
+// paper_fig5, where interpolating the single integrator's arrival costs under 0.5 s).
+constexpr double kArrivalIntervals = 64.0;
 
 bool SameDynamics(const sim::VehicleDynamics& a, const sim::VehicleDynamics& b) {
   return a.a.rows() == b.a.rows() && a.a == b.a && a.b == b.b;
@@ -81,6 +84,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
 
   if (options.value == GreedyValue::kArrival) {
     const Eigen::Vector2d extent(region_.Width(), region_.Height());
+    const double spacing = extent.maxCoeff() / kArrivalIntervals;
     for (const sim::SensorSpec& sensor : scenario.sensors) {
       const bool known = std::any_of(dynamics_.begin(), dynamics_.end(), [&](const auto& d) {
         return SameDynamics(d, sensor.dynamics);
@@ -88,7 +92,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
       if (known) continue;
       dynamics_.push_back(sensor.dynamics);
       tables_.emplace_back(sim::Discretize(sensor.dynamics, time_step_), options.control_weight,
-                           extent, 2.0 * h, kArrivalTolerance * min_fov, steps_);
+                           extent, spacing, kArrivalTolerance * min_fov, steps_);
     }
   }
 }

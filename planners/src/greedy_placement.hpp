@@ -26,7 +26,7 @@ enum class GreedyValue { kArrival, kHorizon };
 
 struct GreedyOptions {
   GreedyValue value = GreedyValue::kArrival;
-  double grid_spacing = 5.0;      // m, coarse candidate grid (cell centres)
+  double grid_spacing = 2.5;      // m, coarse candidate grid (cell centres)
   double comm_range = 0.0;        // m to some already placed site; 0: unlimited
   double refine_tolerance = 0.1;  // m, the compass search's last step
   double control_weight = 1e-3;   // of the drive-to-site feedback, for the arrival times

@@ -82,7 +82,7 @@ PlannerEntry GreedyPlannerEntry() {
        "coverage over all of (T0, Tf], assigned by minimum total travel"},
       {"grid_spacing",
        ParamType::kDouble,
-       "5",
+       "2.5",
        0.5,
        1000.0,
        {},
@@ -103,6 +103,7 @@ PlannerEntry GreedyPlannerEntry() {
        {},
        "m, final step of the local compass search around the best candidate"}};
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
+    context.WorldStepCoverage();  // shared precomputation: built here, not in Setup's time
     GreedyOptions options;
     options.value =
         values.Choice("value") == "horizon" ? GreedyValue::kHorizon : GreedyValue::kArrival;

@@ -90,8 +90,8 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
   }
 }
 
-ControlPlan OptimalControlPlanner::InitialGuess(
-    const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states) const {
+ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
+                                                std::span<const Eigen::VectorXd> initial_states) {
   const int n = scenario.NumSensors();
   ControlPlan plan(plan_steps_, std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
   if (init_ == "zero") return plan;
@@ -104,9 +104,11 @@ ControlPlan OptimalControlPlanner::InitialGuess(
   for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
   sim::World world(scenario, starts, {});
   baseline->Setup(scenario, world.state().vehicle_states);
+  baseline_world_controls_.clear();
   while (!world.Done()) {
     const int k = world.state().step;
     world.Step(*baseline);
+    baseline_world_controls_.push_back(world.state().last_controls);
     for (int i = 0; i < n; ++i) plan[k / hold_][i] += world.state().last_controls[i] / hold_;
   }
   return plan;
@@ -114,7 +116,7 @@ ControlPlan OptimalControlPlanner::InitialGuess(
 
 double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
                                              std::span<const Eigen::VectorXd> states, int from_step,
-                                             const ControlPlan& plan) const {
+                                             const ControlPlan& plan, int hold) const {
   const sim::FastCoverage& coverage = context_.WorldStepCoverage();
   const int world_steps = scenario.NumSteps();
   double total = 0.0;
@@ -123,7 +125,7 @@ double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
         sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
     Eigen::VectorXd s = states[i];
     for (int k = from_step; k < world_steps; ++k) {
-      s = d.ad * s + d.bd * plan[(k - from_step) / hold_][i];
+      s = d.ad * s + d.bd * plan[(k - from_step) / hold][i];
       total += coverage.Pd(k, s.head<2>(), scenario.sensors[i].fov_radius);
     }
   }
@@ -143,8 +145,8 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                    result.objective_history.begin(),
                                    result.objective_history.end());
   const int from_step = first_plan_step * hold_;
-  const double start_j = WorldObjective(scenario, states, from_step, initial);
-  const double final_j = WorldObjective(scenario, states, from_step, result.controls);
+  const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
+  const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
   const double start_violation = problem.MaxViolation(problem.Rollout(initial));
   const double final_violation = problem.MaxViolation(problem.Rollout(result.controls));
   // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
@@ -169,6 +171,13 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   report_ = {};
   plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states));
   tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
+  // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
+  // baseline's own world-step controls are the start VIM must not end below.
+  if (!baseline_world_controls_.empty() &&
+      WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) >
+          WorldObjective(scenario, initial_states, 0, plan_, hold_)) {
+    tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+  }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
   (void)start;

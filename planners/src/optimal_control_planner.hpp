@@ -39,11 +39,12 @@ class OptimalControlPlanner : public sim::Planner {
   sim::PlanReport Report() const override { return report_; }
 
  private:
+  // Also keeps the baseline's world-step controls in baseline_world_controls_.
   ControlPlan InitialGuess(const sim::Scenario& scenario,
-                           std::span<const Eigen::VectorXd> initial_states) const;
+                           std::span<const Eigen::VectorXd> initial_states);
   // J of a plan flown without contacts, at the world's steps from `from_step` to K.
   double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
-                        int from_step, const ControlPlan& plan) const;
+                        int from_step, const ControlPlan& plan, int hold) const;
   ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                    int first_plan_step, ControlPlan initial);
 
@@ -58,7 +59,8 @@ class OptimalControlPlanner : public sim::Planner {
   double replan_period_ = 0.0;
   int replan_every_ = 0;  // world steps; 0 = never
   sim::Scenario scenario_;
-  ControlPlan plan_;  // the whole horizon, planner grid
+  ControlPlan plan_;                     // the whole horizon, planner grid
+  ControlPlan baseline_world_controls_;  // the initial guess's baseline, world steps
   PlanTracker tracker_;
   sim::PlanReport report_;
 };

@@ -47,6 +47,15 @@ double TopSpeed(const sim::VehicleDynamics& dynamics) {
   return std::max(rate.head<2>().norm(), 1e-9);
 }
 
+// sqrt of the smaller eigenvalue of M^T M, in closed form for 2 x 2.
+double SmallestSingularValue(const Eigen::Matrix2d& m) {
+  const Eigen::Matrix2d g = m.transpose() * m;
+  const double half_trace = 0.5 * g.trace();
+  const double det = g(0, 0) * g(1, 1) - g(0, 1) * g(1, 0);
+  const double root = std::sqrt(std::max(half_trace * half_trace - det, 0.0));
+  return std::sqrt(std::max(half_trace - root, 0.0));
+}
+
 }  // namespace
 
 PotentialPlanner::PotentialPlanner(const PlanningContext& context, PotentialGains gains)
@@ -63,6 +72,7 @@ void PotentialPlanner::Setup(const sim::Scenario& scenario,
   hull_radii_.clear();
   position_rate_.clear();
   dynamics_.clear();
+  braking_.clear();
   top_speed_.clear();
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     fov_radii_.push_back(sensor.fov_radius);
@@ -70,6 +80,10 @@ void PotentialPlanner::Setup(const sim::Scenario& scenario,
     position_rate_.push_back(sensor.dynamics.a.topRows(2));
     dynamics_.push_back(sim::Discretize(sensor.dynamics, scenario.time_step));
     top_speed_.push_back(TopSpeed(sensor.dynamics));
+    // Acceleration of the position per unit control, C A B: zero for single integrators.
+    const Eigen::Matrix2d accel = sensor.dynamics.a.topRows(2) * sensor.dynamics.b;
+    const double weakest = SmallestSingularValue(accel);
+    braking_.push_back(weakest > 1e-12 ? weakest : 0.0);
   }
 }
 
@@ -93,9 +107,17 @@ Eigen::Vector2d PotentialPlanner::Attraction(int vehicle, int time_index,
   return Saturate(force);
 }
 
+double PotentialPlanner::StoppingDistance(int vehicle, const Eigen::VectorXd& state,
+                                          const Eigen::Vector2d& unit) const {
+  if (braking_[vehicle] <= 0.0) return 0.0;
+  const double approach = (position_rate_[vehicle] * state).dot(unit);
+  return approach > 0.0 ? approach * approach / (2.0 * braking_[vehicle]) : 0.0;
+}
+
 Eigen::Vector2d PotentialPlanner::Repulsion(int vehicle,
                                             std::span<const Eigen::VectorXd> states) const {
-  const Eigen::Vector2d s = states[vehicle].head<2>();
+  const Eigen::VectorXd& state = states[vehicle];
+  const Eigen::Vector2d s = state.head<2>();
   const double c_r = gains_.repulsion;
   auto body = [&](int i) {
     return gains_.gap == RepulsionGap::kFov ? std::max(fov_radii_[i], hull_radii_[i])
@@ -110,17 +132,20 @@ Eigen::Vector2d PotentialPlanner::Repulsion(int vehicle,
     const Eigen::Vector2d direction = distance > 0.0
                                           ? Eigen::Vector2d(away / distance)
                                           : Eigen::Vector2d(vehicle < l ? -1.0 : 1.0, 0.0);
-    const double gap = std::max(distance - body(vehicle) - body(l), kGapFloor);
+    // Both momenta: each vehicle must stop its own part of the approach.
+    const double stop =
+        StoppingDistance(vehicle, state, -direction) + StoppingDistance(l, states[l], direction);
+    const double gap = std::max(distance - body(vehicle) - body(l) - stop, kGapFloor);
     force += c_r / (gap * gap) * direction;
   }
   // The walls repel the hull with the same law, so no vehicle is pressed into them.
   const double h = hull_radii_[vehicle];
-  auto wall = [&](double gap) {
-    gap = std::max(gap - h, kGapFloor);
+  auto wall = [&](double gap, const Eigen::Vector2d& toward) {
+    gap = std::max(gap - h - StoppingDistance(vehicle, state, toward), kGapFloor);
     return c_r / (gap * gap);
   };
-  force.x() += wall(s.x() - region_.x_min) - wall(region_.x_max - s.x());
-  force.y() += wall(s.y() - region_.y_min) - wall(region_.y_max - s.y());
+  force.x() += wall(s.x() - region_.x_min, {-1.0, 0.0}) - wall(region_.x_max - s.x(), {1.0, 0.0});
+  force.y() += wall(s.y() - region_.y_min, {0.0, -1.0}) - wall(region_.y_max - s.y(), {0.0, 1.0});
   return force;
 }
 
@@ -129,6 +154,8 @@ Eigen::Vector2d PotentialPlanner::LimitApproach(int vehicle,
                                                 const Eigen::Vector2d& control) const {
   // The step's displacement is affine in the control: drift + C Bd u. Scale u by the largest
   // alpha in [0, 1] that keeps the approach to every other hull within its share of the gap.
+  // Where the drift alone (a vehicle's momentum) already approaches too far, brake instead:
+  // full control away from those neighbours (never for single integrators, which have none).
   const sim::DiscreteDynamics& d = dynamics_[vehicle];
   const Eigen::VectorXd& state = states[vehicle];
   const Eigen::Vector2d s = state.head<2>();
@@ -136,7 +163,10 @@ Eigen::Vector2d PotentialPlanner::LimitApproach(int vehicle,
   const Eigen::Vector2d push = (d.bd * control).head<2>();
   const double h = hull_radii_[vehicle];
   double alpha = 1.0;
+  Eigen::Vector2d brake = Eigen::Vector2d::Zero();
   auto limit = [&](const Eigen::Vector2d& unit, double allowed) {
+    const double excess = drift.dot(unit) - allowed;
+    if (excess > 0.0) brake -= excess * unit;
     const double pushed = push.dot(unit);
     if (pushed > 0.0) alpha = std::min(alpha, std::max(allowed - drift.dot(unit), 0.0) / pushed);
   };
@@ -145,13 +175,20 @@ Eigen::Vector2d PotentialPlanner::LimitApproach(int vehicle,
     const Eigen::Vector2d toward = states[l].head<2>() - s;
     const double distance = toward.norm();
     if (distance <= 0.0) continue;
-    limit(toward / distance, kApproachShare * std::max(distance - h - hull_radii_[l], 0.0));
+    const Eigen::Vector2d unit = toward / distance;
+    const double gap = distance - h - hull_radii_[l] - StoppingDistance(vehicle, state, unit) -
+                       StoppingDistance(l, states[l], -unit);
+    limit(unit, kApproachShare * std::max(gap, 0.0));
   }
   // Walls do not move: up to half the gap to each.
-  limit({-1.0, 0.0}, 0.5 * std::max(s.x() - region_.x_min - h, 0.0));
-  limit({1.0, 0.0}, 0.5 * std::max(region_.x_max - s.x() - h, 0.0));
-  limit({0.0, -1.0}, 0.5 * std::max(s.y() - region_.y_min - h, 0.0));
-  limit({0.0, 1.0}, 0.5 * std::max(region_.y_max - s.y() - h, 0.0));
+  auto wall = [&](double gap, const Eigen::Vector2d& unit) {
+    limit(unit, 0.5 * std::max(gap - h - StoppingDistance(vehicle, state, unit), 0.0));
+  };
+  wall(s.x() - region_.x_min, {-1.0, 0.0});
+  wall(region_.x_max - s.x(), {1.0, 0.0});
+  wall(s.y() - region_.y_min, {0.0, -1.0});
+  wall(region_.y_max - s.y(), {0.0, 1.0});
+  if (brake.squaredNorm() > 0.0) return Saturate(brake / brake.cwiseAbs().maxCoeff());
   return alpha * control;
 }
 
@@ -173,40 +210,42 @@ PlannerEntry PotentialPlannerEntry() {
   entry.summary =
       "reactive potential field (Ge & Cui 2002): pulled by the target pdf ahead of time, "
       "repelled by the other vehicles (c_r / gap^2)";
-  // Defaults: the best mean J of FlyPlan on paper_fig5 over a gain grid on tuning seeds
-  // 101-105 (docs/baselines.md gives the grid and the numbers).
+  // Gain defaults: the best mean J of FlyPlan on paper_fig5 (repulsion_gap hull) in a
+  // three-stage search on tuning seeds 101-120, disjoint from the reported seeds 1-20; the
+  // optimum is flat (docs/baselines.md, test "[.tuning]").
   entry.params = {
       {"lookahead",
        ParamType::kDouble,
-       "4",
+       "0.5",
        0.0,
        30.0,
        {},
        "s: the attraction uses f_X(t + lookahead), rounded to whole world steps"},
       {"goal_gain",
        ParamType::kDouble,
-       "1",
+       "4",
        0.0,
        10.0,
        {},
-       "long-range pull toward the pdf mean, in units of full control"},
+       "pull toward the pdf mean: goal_gain min(1, distance / (goal_range sigma)) in units of "
+       "full control (the attraction is capped at full control)"},
       {"goal_range",
        ParamType::kDouble,
-       "1",
+       "2.66667",
        0.0,
        20.0,
        {},
        "within this many pdf spreads (sigma) of the mean the pull fades linearly to 0"},
       {"pd_gain",
        ParamType::kDouble,
-       "1",
+       "4.5",
        0.0,
        100.0,
        {},
        "short-range pull up the gradient of P_d, normalised by the pdf's peak and spread"},
       {"velocity_gain",
        ParamType::kDouble,
-       "1",
+       "1.5",
        0.0,
        10.0,
        {},
@@ -227,6 +266,7 @@ PlannerEntry PotentialPlannerEntry() {
        "gap the repulsion measures: between hull surfaces, or between FoV disks (keeps FoVs "
        "apart, a soft FoV-separation constraint)"}};
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
+    context.WorldStepCoverage();  // shared precomputation: built here, not in Setup's time
     PotentialGains gains;
     gains.lookahead = values.Double("lookahead");
     gains.goal_gain = values.Double("goal_gain");

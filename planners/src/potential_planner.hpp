@@ -14,12 +14,16 @@
 // where mu, sigma, f_max are the mean, spread and peak of f_X(t + lookahead). The attraction is
 // capped at full control before the repulsion is added, so saturation never hides a repulsion.
 //
+// Vehicles with momentum (a velocity state) measure every gap less the stopping distances
+// rho_m = v^2 / (2 a_max) of both sides toward each other, as Ge & Cui do, so the repulsion
+// diverges where they could no longer stop; single integrators stop at once (rho_m = 0).
+//
 // Discrete time: the inverse-square repulsion is stiff (2 c_r / gap^3 per m), and at up to 1 m
 // per step a crowd at gaps near 1 m chatters at full speed and can touch. So each step also
 // limits the motion toward every other vehicle to a third of the hull gap (each of a pair, so
 // the gap shrinks by at most two thirds per step and never closes), and toward a wall to half
-// of it: the discrete-time form of Ge & Cui's velocity-dependent repulsion, which diverges when
-// a robot cannot stop in time.
+// of it; a vehicle whose momentum alone would break that brakes at full control instead. This
+// is the discrete-time form of Ge & Cui's velocity-dependent repulsion.
 #include <Eigen/Core>
 #include <span>
 #include <string>
@@ -66,6 +70,9 @@ class PotentialPlanner : public sim::Planner {
  private:
   Eigen::Vector2d Attraction(int vehicle, int time_index, const Eigen::VectorXd& state) const;
   Eigen::Vector2d Repulsion(int vehicle, std::span<const Eigen::VectorXd> states) const;
+  // Ge & Cui's rho_m: how far the vehicle's momentum carries it toward `unit` at full braking.
+  double StoppingDistance(int vehicle, const Eigen::VectorXd& state,
+                          const Eigen::Vector2d& unit) const;
   Eigen::Vector2d LimitApproach(int vehicle, std::span<const Eigen::VectorXd> states,
                                 const Eigen::Vector2d& control) const;
 
@@ -78,6 +85,7 @@ class PotentialPlanner : public sim::Planner {
   std::vector<double> hull_radii_;
   std::vector<Eigen::MatrixXd> position_rate_;  // C A: ds/dt of the position from the state
   std::vector<sim::DiscreteDynamics> dynamics_;
+  std::vector<double> braking_;    // m/s^2 at full control; 0 without momentum
   std::vector<double> top_speed_;  // m/s, scales the velocity term
 };
 

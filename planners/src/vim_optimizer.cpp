@@ -140,7 +140,7 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
       break;
     }
     // Separation still violated: raise the multipliers (and the weight if progress is slow).
-    if (previous_violation >= 0.0 && value.max_violation > 0.25 * previous_violation) {
+    if (previous_violation < 0.0 || value.max_violation > 0.25 * previous_violation) {
       multipliers.rho *= 10.0;
     }
     previous_violation = value.max_violation;

@@ -14,7 +14,7 @@ PlannerEntry VimPlannerEntry() {
   entry.params = OptimalControlParams();
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
-                          "200",
+                          "100",
                           1.0,
                           1e6,
                           {},

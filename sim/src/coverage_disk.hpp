@@ -179,9 +179,9 @@ void PrefetchDisk(const Box<T>& f, const GridGeometry& g, const Eigen::Vector2d&
   const int y1 = std::min(FloorToInt(vs + reach), f.iy0 + f.ny - 1);
   if (x0 > x1) return;
   for (int iy = y0; iy <= y1; ++iy) {
-    const T* row = f.Row(iy) - f.ix0;
-    __builtin_prefetch(row + x0);
-    __builtin_prefetch(row + x1);
+    const T* row = f.Row(iy);
+    __builtin_prefetch(row + (x0 - f.ix0));
+    __builtin_prefetch(row + (x1 - f.ix0));
   }
 #else
   (void)f, (void)g, (void)s, (void)r;
@@ -235,12 +235,14 @@ double SmoothDiskIntegral(const Box<T>& f, const GridGeometry& g, const Eigen::V
         ib = xb;
       }
     }
-    const T* row = f.Row(iy) - f.ix0;
+    const T* row = f.Row(iy);  // row[ix - f.ix0] is column ix
     const int left_end = std::min(ia, xb + 1);
-    for (int ix = xa; ix < left_end; ++ix) push((ix - us) * h, dy, static_cast<double>(row[ix]));
-    if (ib >= ia) core += SumRun(row + ia, ib - ia + 1);
+    for (int ix = xa; ix < left_end; ++ix) {
+      push((ix - us) * h, dy, static_cast<double>(row[ix - f.ix0]));
+    }
+    if (ib >= ia) core += SumRun(row + (ia - f.ix0), ib - ia + 1);
     for (int ix = std::max(ib + 1, left_end); ix <= xb; ++ix) {
-      push((ix - us) * h, dy, static_cast<double>(row[ix]));
+      push((ix - us) * h, dy, static_cast<double>(row[ix - f.ix0]));
     }
   }
   AccumulateEdge(bx, by, bf, nb, e, &sums);

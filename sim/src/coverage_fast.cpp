@@ -1,16 +1,20 @@
 // FastCoverage: time marginals f_X(t_k) precomputed once (float, trimmed boxes), P_d as their
 // integral over each disk with a smooth edge (coverage_disk.hpp).
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "coverage_disk.hpp"
 #include "coverage_impl.hpp"
 #include "coverage_marginal.hpp"
+#include "coverage_stencil.hpp"
 
 namespace trackcover::sim {
 
@@ -19,6 +23,37 @@ struct FastCoverage::Data {
   std::vector<double> times;
   std::vector<coverage_detail::Box<float>> marginals;
   double precompute_seconds = 0.0;
+
+  // Disk stencils by radius, built on first use: logically const (a cache) and shared by
+  // copies and threads. Entries are only ever appended and never change once published, so
+  // readers scan the published slots without a lock; builders serialise on a mutex.
+  static constexpr int kMaxStencilRadii = 16;
+  mutable std::mutex stencil_mutex;
+  mutable std::vector<std::unique_ptr<const coverage_detail::DiskStencils>> stencil_owner;
+  mutable std::array<std::atomic<const coverage_detail::DiskStencils*>, kMaxStencilRadii>
+      stencil_slots{};
+  mutable std::atomic<int> stencil_count{0};
+
+  // nullptr when the radius is better served by the direct disk sum (or too many radii).
+  const coverage_detail::DiskStencils* StencilsFor(double r) const {
+    if (!coverage_detail::DiskStencils::Worthwhile(r, grid.cell)) return nullptr;
+    const int n = stencil_count.load(std::memory_order_acquire);
+    for (int i = 0; i < n; ++i) {
+      const coverage_detail::DiskStencils* s = stencil_slots[i].load(std::memory_order_acquire);
+      if (s->Radius() == r) return s;
+    }
+    const std::lock_guard<std::mutex> lock(stencil_mutex);
+    const int m = stencil_count.load(std::memory_order_relaxed);
+    for (int i = 0; i < m; ++i) {
+      const coverage_detail::DiskStencils* s = stencil_slots[i].load(std::memory_order_relaxed);
+      if (s->Radius() == r) return s;  // another thread built it meanwhile
+    }
+    if (m == kMaxStencilRadii) return nullptr;
+    stencil_owner.push_back(std::make_unique<const coverage_detail::DiskStencils>(r, grid.cell));
+    stencil_slots[m].store(stencil_owner.back().get(), std::memory_order_release);
+    stencil_count.store(m + 1, std::memory_order_release);
+    return stencil_owner.back().get();
+  }
 };
 
 namespace {
@@ -83,21 +118,34 @@ double FastCoverage::PrecomputeSeconds() const {
 
 namespace {
 
+// One disk: the radius's stencils when it has them, else the direct sum with the same edge.
+struct DiskMethod {
+  const coverage_detail::DiskStencils* stencils = nullptr;
+  std::optional<coverage_detail::EdgeProfile> edge;
+};
+
+DiskMethod MethodFor(const FastCoverage::Data& data, double r) {
+  DiskMethod m;
+  m.stencils = data.StencilsFor(r);
+  if (!m.stencils) m.edge.emplace(r, data.grid.cell);
+  return m;
+}
+
 double DiskPd(const coverage_detail::Box<float>& f, const GridGeometry& grid,
-              const Eigen::Vector2d& s, double r, const coverage_detail::EdgeProfile& edge,
-              Eigen::Vector2d* grad) {
+              const Eigen::Vector2d& s, double r, const DiskMethod& method, Eigen::Vector2d* grad) {
   if (!(r > 0.0) || !s.allFinite() || f.Empty()) {
     if (grad) grad->setZero();
     return 0.0;
   }
-  return coverage_detail::SmoothDiskIntegral(f, grid, s, edge, grad);
+  if (method.stencils) return method.stencils->Integral(f, grid, s, grad);
+  return coverage_detail::SmoothDiskIntegral(f, grid, s, *method.edge, grad);
 }
 
 }  // namespace
 
 double FastCoverage::Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad) const {
   const coverage_detail::Box<float>& f = data_->marginals.at(k);
-  return DiskPd(f, data_->grid, s, r, coverage_detail::EdgeProfile(r, data_->grid.cell), grad);
+  return DiskPd(f, data_->grid, s, r, MethodFor(*data_, r), grad);
 }
 
 double FastCoverage::Objective(const NetworkPositions& positions, const std::vector<double>& radii,
@@ -107,10 +155,10 @@ double FastCoverage::Objective(const NetworkPositions& positions, const std::vec
     throw std::invalid_argument("FastCoverage::Objective: positions must have one row per time");
   }
   const double inv_k = k_count == 0 ? 0.0 : 1.0 / static_cast<double>(k_count);
-  // One edge profile per sensor, not per evaluation.
-  std::vector<coverage_detail::EdgeProfile> profiles;
-  profiles.reserve(radii.size());
-  for (double r : radii) profiles.emplace_back(r, data_->grid.cell);
+  // One disk method per sensor, not per evaluation.
+  std::vector<DiskMethod> methods;
+  methods.reserve(radii.size());
+  for (double r : radii) methods.push_back(MethodFor(*data_, r));
   if (grad) grad->resize(k_count);
   if (per_time) per_time->assign(k_count, 0.0);
   double total = 0.0;
@@ -132,7 +180,7 @@ double FastCoverage::Objective(const NetworkPositions& positions, const std::vec
     double sum = 0.0;
     for (std::size_t i = 0; i < row.size(); ++i) {
       Eigen::Vector2d g;
-      sum += DiskPd(data_->marginals[k], data_->grid, row[i], radii[i], profiles[i],
+      sum += DiskPd(data_->marginals[k], data_->grid, row[i], radii[i], methods[i],
                     grad ? &g : nullptr);
       if (grad) (*grad)[k][i] = inv_k * g;
     }

@@ -191,7 +191,14 @@ TEST_CASE("baseline J on paper_fig5 through FlyPlan", "[.baselines]") {
   const planners::PlanningContext context(PaperFig5());
   const std::vector<Setting> settings = {
       {"potential", "potential", {}},
-      {"potential repulsion_gap=fov", "potential", {{"repulsion_gap", "fov", {}}}},
+      // With the gains tuned for the FoV gap ("[.tuning]", stage 3).
+      {"potential repulsion_gap=fov lookahead=1 goal_range=4 pd_gain=3 velocity_gain=1",
+       "potential",
+       {{"repulsion_gap", "fov", {}},
+        {"lookahead", "1", {}},
+        {"goal_range", "4", {}},
+        {"pd_gain", "3", {}},
+        {"velocity_gain", "1", {}}}},
       {"greedy", "greedy", {}},
       {"greedy value=horizon", "greedy", {{"value", "horizon", {}}}},
       {"grid", "grid", {}},

@@ -68,6 +68,22 @@ TEST_CASE("potential-field vehicles never come closer than their hull radii", "[
   }
 }
 
+TEST_CASE("potential-field vehicles with momentum keep their hulls apart too", "[potential]") {
+  // Double integrators: the gaps are measured less the stopping distance (Ge & Cui's rho_m).
+  const sim::Scenario scenario = sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                                       "/scenarios/double_integrator.yaml");
+  const planners::PlanningContext context(scenario);
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    sim::Scenario condition = scenario;
+    condition.seed = seed;
+    auto planner = MakePotential(context);
+    const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
+    INFO("seed " << seed);
+    CHECK(MinHullGap(flown, condition) > 0.0);
+    CHECK(flown.contact_events == 0);
+  }
+}
+
 TEST_CASE("the potential planner is deterministic for a seed", "[potential][determinism]") {
   const sim::Scenario scenario = PaperFig5();
   const planners::PlanningContext context(scenario);

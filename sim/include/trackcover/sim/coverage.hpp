@@ -91,8 +91,9 @@ class FastCoverage {
   const std::vector<double>& Times() const;
 
   // P_d at times[k]: the marginal integrated over the disk with a smooth edge about 2.4 cells
-  // wide (docs/coverage.md); the gradient is exactly that of the value returned. Meant for
-  // r of at least two cells.
+  // wide (docs/coverage.md). P_d is continuous in s and the gradient is exactly that of the
+  // value returned (piecewise: it steps by ~1% across a 1/16-cell lattice for r up to ~10
+  // cells, whose weights are tabulated on first use). Meant for r of at least two cells.
   double Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad = nullptr) const;
 
   // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n (one row per time), radii has n

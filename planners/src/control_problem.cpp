@@ -82,6 +82,18 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   sim::NetworkPositions g;
   if (grad || costate_b)
     g.assign(steps_, std::vector<Eigen::Vector2d>(n_, Eigen::Vector2d::Zero()));
+  // AL term psi(c) = (max(0, gamma + rho c)^2 - gamma^2) / (2 rho): pairs near contact, plus
+  // every pair that still carries a multiplier.
+  auto add_pair = [&](int k, int i, int l, double c, double gamma) {
+    const double active = std::max(0.0, gamma + mult.rho * c);
+    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho);
+    if (!g.empty() && active > 0.0) {
+      // dpsi/dc = active; dc/ds_i = -2 (s_i - s_l).
+      const Eigen::Vector2d dc = -2.0 * (positions[k][i] - positions[k][l]);
+      g[k][i] -= inv_k * active * dc;
+      g[k][l] += inv_k * active * dc;
+    }
+  };
   for (int k = 0; k < steps_; ++k) {
     const std::vector<Eigen::Vector2d>& row = positions[k];
     for (int i = 0; i < n_; ++i) {
@@ -90,22 +102,10 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
       if (!g.empty()) g[k][i] += inv_k * dp;
       value.control_cost += alpha_ * u[k][i].squaredNorm();
     }
-    // AL term psi(c) = (max(0, gamma + rho c)^2 - gamma^2) / (2 rho): pairs near contact, plus
-    // every pair that still carries a multiplier.
-    auto add_pair = [&](int i, int l, double c, double gamma) {
-      const double active = std::max(0.0, gamma + mult.rho * c);
-      value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho);
-      if (!g.empty() && active > 0.0) {
-        // dpsi/dc = active; dc/ds_i = -2 (s_i - s_l).
-        const Eigen::Vector2d dc = -2.0 * (row[i] - row[l]);
-        g[k][i] -= inv_k * active * dc;
-        g[k][l] += inv_k * active * dc;
-      }
-    };
     ForNearPairs(row, 0.0, [&](int i, int l, double c) {
       value.max_violation = std::max(value.max_violation, c);
       const auto it = mult.gamma.find(Key(k, i, l));
-      if (it == mult.gamma.end()) add_pair(i, l, c, 0.0);
+      if (it == mult.gamma.end()) add_pair(k, i, l, c, 0.0);
     });
   }
   for (const auto& [key, gamma] : mult.gamma) {
@@ -114,14 +114,7 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
     const int l = static_cast<int>(key % n_);
     const std::vector<Eigen::Vector2d>& row = positions[k];
     const double r = radii_[i] + radii_[l];
-    const double c = r * r - (row[i] - row[l]).squaredNorm();
-    const double active = std::max(0.0, gamma + mult.rho * c);
-    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho);
-    if (!g.empty() && active > 0.0) {
-      const Eigen::Vector2d dc = -2.0 * (row[i] - row[l]);
-      g[k][i] -= inv_k * active * dc;
-      g[k][l] += inv_k * active * dc;
-    }
+    add_pair(k, i, l, r * r - (row[i] - row[l]).squaredNorm(), gamma);
   }
   value.coverage *= inv_k;
   value.control_cost *= inv_k;

@@ -25,7 +25,7 @@ struct VimSettings {
   double tolerance_control = 1e-4;  // max |u change| per full-step iteration
   double tolerance_gap = 1e-4;      // Hamiltonian gap relative to |Phi|
   double max_violation = 1e-3;      // m^2: separation counted as met below this
-  double initial_rho = 1e-5;  // small: coverage first; tightened by 10x per slow round
+  double initial_rho = 1e-5;        // small: coverage first; tightened by 10x per slow round
 };
 
 struct VimResult {

@@ -13,30 +13,6 @@
 namespace trackcover::tools {
 namespace {
 
-std::string PositionsCsv(const planners::FlownPlan& flown) {
-  std::string out = "step,time,vehicle,x,y\n";
-  for (std::size_t k = 0; k < flown.positions.size(); ++k) {
-    const std::string prefix = std::to_string(k) + "," + sim::FormatNumber(flown.times[k]) + ",";
-    for (std::size_t i = 0; i < flown.positions[k].size(); ++i) {
-      out += prefix + std::to_string(i) + "," + sim::FormatNumber(flown.positions[k][i].x()) + "," +
-             sim::FormatNumber(flown.positions[k][i].y()) + "\n";
-    }
-  }
-  return out;
-}
-
-std::string ControlsCsv(const planners::FlownPlan& flown) {
-  std::string out = "step,time,vehicle,ux,uy\n";
-  for (std::size_t k = 0; k < flown.controls.size(); ++k) {
-    const std::string prefix = std::to_string(k) + "," + sim::FormatNumber(flown.times[k]) + ",";
-    for (std::size_t i = 0; i < flown.controls[k].size(); ++i) {
-      out += prefix + std::to_string(i) + "," + sim::FormatNumber(flown.controls[k][i].x()) + "," +
-             sim::FormatNumber(flown.controls[k][i].y()) + "\n";
-    }
-  }
-  return out;
-}
-
 std::string PdCsv(const planners::FlownPlan& flown) {
   std::string out = "step,time,pd_sum\n";
   for (std::size_t k = 0; k < flown.pd_sum.size(); ++k) {
@@ -105,8 +81,10 @@ void AddPlanCommand(CLI::App& app) {
              flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
         .Add("precompute_seconds", context.PrecomputeSeconds())
         .Add("total_seconds", wall);
-    const std::string positions = PositionsCsv(flown);
-    const std::string controls = ControlsCsv(flown);
+    const std::string positions =
+        sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);
+    const std::string controls =
+        sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
     const std::string pd = PdCsv(flown);
     const std::string plan_json = json.Text();
     PrepareOutputDirectory(out, options->force);

@@ -6,42 +6,11 @@ namespace trackcover::sim {
 namespace {
 
 std::string TrajectoriesCsv(const MissionRecord& record) {
-  std::string out = "step,time,vehicle,x,y\n";
-  for (std::size_t k = 0; k < record.vehicle_states.size(); ++k) {
-    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
-    for (std::size_t i = 0; i < record.vehicle_states[k].size(); ++i) {
-      const Eigen::VectorXd& s = record.vehicle_states[k][i];
-      out +=
-          prefix + std::to_string(i) + "," + FormatNumber(s[0]) + "," + FormatNumber(s[1]) + "\n";
-    }
+  std::vector<std::vector<Eigen::Vector2d>> positions(record.vehicle_states.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    for (const Eigen::VectorXd& s : record.vehicle_states[k]) positions[k].push_back(s.head<2>());
   }
-  return out;
-}
-
-std::string ControlsCsv(const MissionRecord& record) {
-  std::string out = "step,time,vehicle,ux,uy\n";
-  for (std::size_t k = 0; k < record.controls.size(); ++k) {
-    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
-    for (std::size_t i = 0; i < record.controls[k].size(); ++i) {
-      const Eigen::Vector2d& u = record.controls[k][i];
-      out +=
-          prefix + std::to_string(i) + "," + FormatNumber(u.x()) + "," + FormatNumber(u.y()) + "\n";
-    }
-  }
-  return out;
-}
-
-std::string TargetCsv(const MissionRecord& record) {
-  std::string out = "step,time,target,x,y\n";
-  for (std::size_t k = 0; k < record.target_positions.size(); ++k) {
-    const std::string prefix = std::to_string(k) + "," + FormatNumber(record.times[k]) + ",";
-    for (std::size_t m = 0; m < record.target_positions[k].size(); ++m) {
-      const Eigen::Vector2d& x = record.target_positions[k][m];
-      out +=
-          prefix + std::to_string(m) + "," + FormatNumber(x.x()) + "," + FormatNumber(x.y()) + "\n";
-    }
-  }
-  return out;
+  return PerStepTableCsv("step,time,vehicle,x,y", record.times, positions);
 }
 
 std::string DetectionsCsv(const MissionRecord& record) {
@@ -76,8 +45,10 @@ void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scena
                          const MissionRecord& record) {
   // Render every file before writing any, so a formatting failure writes nothing.
   const std::string trajectories = TrajectoriesCsv(record);
-  const std::string controls = ControlsCsv(record);
-  const std::string target = TargetCsv(record);
+  const std::string controls =
+      PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
+  const std::string target =
+      PerStepTableCsv("step,time,target,x,y", record.times, record.target_positions);
   const std::string detections = DetectionsCsv(record);
   const std::string contacts = ContactsCsv(record);
   JsonObject summary;

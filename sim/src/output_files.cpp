@@ -116,4 +116,18 @@ std::string JsonObject::Text(bool indent) const {
   return out;
 }
 
+std::string PerStepTableCsv(std::string_view header, const std::vector<double>& times,
+                            const std::vector<std::vector<Eigen::Vector2d>>& rows) {
+  std::string out(header);
+  out += "\n";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::string prefix = std::to_string(k) + "," + FormatNumber(times[k]) + ",";
+    for (std::size_t e = 0; e < rows[k].size(); ++e) {
+      out += prefix + std::to_string(e) + "," + FormatNumber(rows[k][e].x()) + "," +
+             FormatNumber(rows[k][e].y()) + "\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace trackcover::sim

@@ -1,6 +1,7 @@
 #pragma once
 // Output plumbing shared by every writer: exact, locale-free number text; files that appear
 // whole or not at all; and a small JSON object builder.
+#include <Eigen/Core>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -42,5 +43,10 @@ class JsonObject {
 };
 
 std::string JsonQuote(std::string_view text);
+
+// "step,time,<entity>,<a>,<b>" rows, one per entity per step: rows[k][e] at times[k]. The one
+// writer of every per-step trajectory, control and target table.
+std::string PerStepTableCsv(std::string_view header, const std::vector<double>& times,
+                            const std::vector<std::vector<Eigen::Vector2d>>& rows);
 
 }  // namespace trackcover::sim

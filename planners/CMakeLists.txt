@@ -20,6 +20,7 @@ add_library(trackcover_planners
   src/control_problem.cpp
   src/plan_tracker.cpp
   src/optimal_control_planner.cpp
+  src/box_quasi_newton.cpp
   src/vim_optimizer.cpp
   src/vim_planner.cpp
   src/direct_nlp.cpp

@@ -18,10 +18,13 @@ add_executable(test_planners
   planners/test_greedy.cpp
   planners/test_baseline_table.cpp
   planners/test_vim.cpp
+  planners/test_control_problem.cpp
 )
 target_link_libraries(test_planners PRIVATE trackcover::planners Catch2::Catch2WithMain
                                             trackcover_warnings)
-target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# White-box: the optimal-control core (planners/src/control_problem.hpp, box_quasi_newton.hpp).
+target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${PROJECT_SOURCE_DIR}/planners/src)
 target_compile_definitions(test_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_planners)
 

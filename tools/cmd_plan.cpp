@@ -77,6 +77,9 @@ void AddPlanCommand(CLI::App& app) {
         .Add("flown_max_separation_violation", flown.max_separation_violation)
         .Add("contact_events", flown.contact_events)
         .Add("objective_history", flown.report.objective_history)
+        .Add("coverage_history", flown.report.coverage_history)
+        .Add("violation_history", flown.report.violation_history)
+        .Add("control_change_history", flown.report.control_change_history)
         .Add("wall_seconds",
              flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
         .Add("precompute_seconds", context.PrecomputeSeconds())

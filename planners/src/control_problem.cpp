@@ -1,6 +1,8 @@
 #include "control_problem.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -9,9 +11,10 @@ namespace trackcover::planners {
 ControlProblem::ControlProblem(const sim::Scenario& scenario,
                                std::span<const Eigen::VectorXd> initial_states,
                                const sim::FastCoverage& coverage, int first_step, int steps,
-                               double alpha)
+                               double alpha, int separation_substeps)
     : n_(scenario.NumSensors()),
       steps_(steps),
+      substeps_(separation_substeps),
       first_step_(first_step),
       dt_((scenario.tf - scenario.t0) / coverage.NumTimes()),
       alpha_(alpha),
@@ -21,11 +24,50 @@ ControlProblem::ControlProblem(const sim::Scenario& scenario,
   if (first_step + steps > coverage.NumTimes()) {
     throw std::invalid_argument("ControlProblem: steps beyond the coverage time grid");
   }
+  if (separation_substeps < 1) {
+    throw std::invalid_argument("ControlProblem: separation_substeps must be at least 1");
+  }
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     radii_.push_back(sensor.fov_radius);
     max_radius_ = std::max(max_radius_, sensor.fov_radius);
     discrete_.push_back(sim::Discretize(sensor.dynamics, dt_));
+    std::vector<sim::DiscreteDynamics> partial;
+    for (int j = 0; j + 1 < substeps_; ++j) {
+      partial.push_back(sim::Discretize(sensor.dynamics, dt_ * (j + 1) / substeps_));
+    }
+    partial.push_back(discrete_.back());
+    partial_.push_back(std::move(partial));
   }
+  // Pairs that start too close part at half the rate the dynamics surely allow: the distance a
+  // vehicle covers in time t from rest is at least the smallest singular value of the position
+  // rows of B_d(t) (any unit direction fits the box).
+  const double fine_dt = dt_ / substeps_;
+  auto reach = [&](int i, double t) {
+    const sim::DiscreteDynamics d = sim::Discretize(scenario.sensors[i].dynamics, t);
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff();
+  };
+  for (int i = 0; i < n_; ++i) {
+    for (int l = i + 1; l < n_; ++l) {
+      const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
+      const double full = radii_[i] + radii_[l];
+      if (start >= full) continue;
+      std::vector<double>& ramp = ramps_[static_cast<std::uint64_t>(i) * n_ + l];
+      for (int m = 0; m < steps_ * substeps_; ++m) {
+        const double t = (m + 1) * fine_dt;
+        const double required = start + 0.5 * (reach(i, t) + reach(l, t));
+        if (required >= full) break;
+        ramp.push_back(required);
+      }
+    }
+  }
+}
+
+double ControlProblem::Required(int m, int i, int l) const {
+  const double full = radii_[i] + radii_[l];
+  if (ramps_.empty()) return full;
+  const auto it = ramps_.find(static_cast<std::uint64_t>(i) * n_ + l);
+  if (it == ramps_.end() || m >= static_cast<int>(it->second.size())) return full;
+  return it->second[m];
 }
 
 sim::NetworkPositions ControlProblem::Rollout(const ControlPlan& u) const {
@@ -41,11 +83,103 @@ sim::NetworkPositions ControlProblem::Rollout(const ControlPlan& u) const {
   return positions;
 }
 
+namespace {
+
+// One vehicle's positions at the separation times, with fixed-size matrices for the common
+// state sizes (the rollout and the costate run once per evaluation for every vehicle).
+template <int NX>
+void RolloutVehicle(const Eigen::VectorXd& start, const std::vector<sim::DiscreteDynamics>& partial,
+                    const ControlPlan& u, int i, int n, Eigen::Vector2d* fine) {
+  using State = Eigen::Matrix<double, NX, 1>;
+  using StateMatrix = Eigen::Matrix<double, NX, NX>;
+  using InputMatrix = Eigen::Matrix<double, NX, 2>;
+  const int h = static_cast<int>(partial.size());
+  std::vector<StateMatrix> ad;
+  std::vector<InputMatrix> bd;
+  for (const sim::DiscreteDynamics& d : partial) {
+    ad.emplace_back(d.ad);
+    bd.emplace_back(d.bd);
+  }
+  State s = start;
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (int j = 0; j + 1 < h; ++j) {
+      fine[(k * h + j) * n + i] = (ad[j] * s + bd[j] * u[k][i]).template head<2>();
+    }
+    s = ad[h - 1] * s + bd[h - 1] * u[k][i];
+    fine[(k * h + h - 1) * n + i] = s.template head<2>();
+  }
+}
+
+// The costate recursion of one vehicle (see Evaluate), fixed-size like RolloutVehicle.
+// g holds dPhi/ds_i at the separation times, row-major like the rollout.
+template <int NX>
+void CostateVehicle(const std::vector<sim::DiscreteDynamics>& partial, const ControlPlan& u, int i,
+                    int n, double control_weight, const std::vector<Eigen::Vector2d>& g,
+                    ControlPlan* grad, ControlPlan* costate_b) {
+  using State = Eigen::Matrix<double, NX, 1>;
+  using StateMatrix = Eigen::Matrix<double, NX, NX>;
+  using InputMatrix = Eigen::Matrix<double, NX, 2>;
+  const int h = static_cast<int>(partial.size());
+  const int nx = static_cast<int>(partial.back().ad.rows());
+  std::vector<StateMatrix> ad_t;
+  std::vector<InputMatrix> bd;
+  for (const sim::DiscreteDynamics& d : partial) {
+    ad_t.emplace_back(d.ad.transpose());
+    bd.emplace_back(d.bd);
+  }
+  State lambda = State::Zero(nx);
+  State inner_state = State::Zero(nx);  // interval k + 1's inner times, part of lambda_{k+1}
+  State position_gradient = State::Zero(nx);
+  for (int k = static_cast<int>(u.size()) - 1; k >= 0; --k) {
+    lambda = ad_t[h - 1] * lambda + inner_state;
+    lambda.template head<2>() += g[(k * h + h - 1) * n + i];
+    Eigen::Vector2d btl = bd[h - 1].transpose() * lambda;  // lambda_{k+1}, the paper's indexing
+    inner_state.setZero();
+    for (int j = 0; j + 1 < h; ++j) {
+      const Eigen::Vector2d& gj = g[(k * h + j) * n + i];
+      if (gj.isZero()) continue;
+      position_gradient.template head<2>() = gj;
+      inner_state += ad_t[j] * position_gradient;
+      btl += bd[j].transpose() * position_gradient;
+    }
+    if (costate_b) (*costate_b)[k][i] = btl;
+    if (grad) (*grad)[k][i] = btl - control_weight * u[k][i];
+  }
+}
+
+}  // namespace
+
+void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
+  fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
+  for (int i = 0; i < n_; ++i) {
+    switch (discrete_[i].ad.rows()) {
+      case 2:
+        RolloutVehicle<2>(initial_[i], partial_[i], u, i, n_, fine.data());
+        break;
+      case 4:
+        RolloutVehicle<4>(initial_[i], partial_[i], u, i, n_, fine.data());
+        break;
+      default:
+        RolloutVehicle<Eigen::Dynamic>(initial_[i], partial_[i], u, i, n_, fine.data());
+    }
+  }
+}
+
+sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
+  std::vector<Eigen::Vector2d> flat;
+  FlatRollout(u, flat);
+  sim::NetworkPositions fine(static_cast<std::size_t>(steps_) * substeps_);
+  for (std::size_t m = 0; m < fine.size(); ++m) {
+    fine[m].assign(flat.begin() + m * n_, flat.begin() + (m + 1) * n_);
+  }
+  return fine;
+}
+
 template <typename F>
-void ControlProblem::ForNearPairs(const std::vector<Eigen::Vector2d>& row, double slack,
-                                  F&& f) const {
+void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack,
+                                  std::vector<int>& order, F&& f) const {
   // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
-  std::vector<int> order(n_);
+  order.resize(n_);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return row[a].x() < row[b].x() || (row[a].x() == row[b].x() && a < b);
@@ -56,107 +190,131 @@ void ControlProblem::ForNearPairs(const std::vector<Eigen::Vector2d>& row, doubl
       const int i = std::min(order[a], order[b]);
       const int l = std::max(order[a], order[b]);
       if (row[order[b]].x() - row[order[a]].x() > reach_max) break;
-      const double reach = radii_[i] + radii_[l] + slack;
+      const double reach = Required(m, i, l) + slack;
       const double d2 = (row[i] - row[l]).squaredNorm();
       if (d2 >= reach * reach) continue;
-      const double r = radii_[i] + radii_[l];
-      f(i, l, r * r - d2);
+      f(i, l, d2);
     }
   }
 }
 
-double ControlProblem::MaxViolation(const sim::NetworkPositions& positions) const {
+double ControlProblem::MaxViolation(const ControlPlan& u) const {
+  std::vector<Eigen::Vector2d> fine;
+  FlatRollout(u, fine);
+  std::vector<int> order;
   double worst = 0.0;
-  for (const auto& row : positions) {
-    ForNearPairs(row, 0.0, [&](int, int, double c) { worst = std::max(worst, c); });
+  for (int m = 0; m < steps_ * substeps_; ++m) {
+    ForNearPairs(m, &fine[m * n_], 0.0, order, [&](int i, int l, double d2) {
+      const double r = Required(m, i, l);
+      worst = std::max(worst, r * r - d2);
+    });
   }
   return worst;
 }
 
 ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMultipliers& mult,
                                       ControlPlan* grad, ControlPlan* costate_b) const {
-  const sim::NetworkPositions positions = Rollout(u);
+  std::vector<Eigen::Vector2d> fine;
+  FlatRollout(u, fine);
+  auto at = [&](int m, int i) -> const Eigen::Vector2d& { return fine[m * n_ + i]; };
+  const int h = substeps_;
+  const int rows = steps_ * h;
   const double inv_k = 1.0 / steps_;
+  const bool want_grad = grad || costate_b;
   ProblemValue value;
-  // dPhi/ds_i(t_k), k = 1..K (row k - 1).
-  sim::NetworkPositions g;
-  if (grad || costate_b)
-    g.assign(steps_, std::vector<Eigen::Vector2d>(n_, Eigen::Vector2d::Zero()));
-  // AL term psi(c) = (max(0, gamma + rho c)^2 - gamma^2) / (2 rho): pairs near contact, plus
-  // every pair that still carries a multiplier.
-  auto add_pair = [&](int k, int i, int l, double c, double gamma) {
-    const double active = std::max(0.0, gamma + mult.rho * c);
-    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho);
-    if (!g.empty() && active > 0.0) {
-      // dpsi/dc = active; dc/ds_i = -2 (s_i - s_l).
-      const Eigen::Vector2d dc = -2.0 * (positions[k][i] - positions[k][l]);
-      g[k][i] -= inv_k * active * dc;
-      g[k][l] += inv_k * active * dc;
+  // dPhi/ds_i at every separation time (row m = k h + j); the coverage terms sit on the rows
+  // j = h - 1, the interval ends t_{k+1}.
+  std::vector<Eigen::Vector2d> g;
+  if (want_grad) g.assign(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
+  // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin of
+  // touching, plus every pair that still carries a multiplier. Weighted like a coverage term.
+  auto add_pair = [&](int m, int i, int l, double gamma) {
+    const Eigen::Vector2d apart = at(m, i) - at(m, l);
+    const double d = apart.norm();
+    const double gap = Required(m, i, l) + mult.margin - d;
+    const double active = std::max(0.0, gamma + mult.rho * gap);
+    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho * h);
+    if (want_grad && active > 0.0) {
+      // dpsi/dh = active, dh/ds_i = -(s_i - s_l) / d; sensors at one point part along a fixed
+      // direction per pair, so the push never vanishes.
+      const double angle = 2.399963229728653 * static_cast<double>(i * n_ + l);
+      const Eigen::Vector2d unit =
+          d > 1e-9 ? Eigen::Vector2d(apart / d) : Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      g[m * n_ + i] += (inv_k / h) * active * unit;
+      g[m * n_ + l] -= (inv_k / h) * active * unit;
     }
   };
+  const bool penalised = mult.rho > 0.0;
   for (int k = 0; k < steps_; ++k) {
-    const std::vector<Eigen::Vector2d>& row = positions[k];
+    const int m = k * h + h - 1;
     for (int i = 0; i < n_; ++i) {
       Eigen::Vector2d dp;
-      value.coverage += coverage_.Pd(first_step_ + k, row[i], radii_[i], g.empty() ? nullptr : &dp);
-      if (!g.empty()) g[k][i] += inv_k * dp;
+      value.coverage +=
+          coverage_.Pd(first_step_ + k, at(m, i), radii_[i], want_grad ? &dp : nullptr);
+      if (want_grad) g[m * n_ + i] += inv_k * dp;
       value.control_cost += alpha_ * u[k][i].squaredNorm();
     }
-    ForNearPairs(row, 0.0, [&](int i, int l, double c) {
-      value.max_violation = std::max(value.max_violation, c);
-      const auto it = mult.gamma.find(Key(k, i, l));
-      if (it == mult.gamma.end()) add_pair(k, i, l, c, 0.0);
-    });
   }
-  for (const auto& [key, gamma] : mult.gamma) {
-    const int k = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
-    const int i = static_cast<int>((key / n_) % n_);
-    const int l = static_cast<int>(key % n_);
-    const std::vector<Eigen::Vector2d>& row = positions[k];
-    const double r = radii_[i] + radii_[l];
-    add_pair(k, i, l, r * r - (row[i] - row[l]).squaredNorm(), gamma);
+  std::vector<int> order;
+  for (int m = 0; m < rows; ++m) {
+    ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, order,
+                 [&](int i, int l, double d2) {
+                   const double r = Required(m, i, l);
+                   value.max_violation = std::max(value.max_violation, r * r - d2);
+                   if (penalised && !mult.gamma.contains(Key(m, i, l))) add_pair(m, i, l, 0.0);
+                 });
+  }
+  if (penalised) {
+    for (const auto& [key, gamma] : mult.gamma) {
+      const int m = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
+      add_pair(m, static_cast<int>((key / n_) % n_), static_cast<int>(key % n_), gamma);
+    }
   }
   value.coverage *= inv_k;
   value.control_cost *= inv_k;
   value.penalty *= inv_k;
   value.merit = value.coverage - value.control_cost - value.penalty;
+  if (!want_grad) return value;
 
-  if (!g.empty()) {
-    // Costate, backward from Tf: lambda_K = C^T g_K, lambda_k = A_d^T lambda_{k+1} + C^T g_k;
-    // dPhi/du_k = B_d^T lambda_{k+1} - (2 alpha / K) u_k.
-    if (grad) grad->assign(steps_, std::vector<Eigen::Vector2d>(n_));
-    if (costate_b) costate_b->assign(steps_, std::vector<Eigen::Vector2d>(n_));
-    for (int i = 0; i < n_; ++i) {
-      const sim::DiscreteDynamics& d = discrete_[i];
-      Eigen::VectorXd lambda = Eigen::VectorXd::Zero(d.ad.rows());
-      for (int k = steps_ - 1; k >= 0; --k) {
-        lambda = d.ad.transpose() * lambda;
-        lambda.head<2>() += g[k][i];
-        const Eigen::Vector2d btl = d.bd.transpose() * lambda;  // lambda_{k+1} in paper indexing
-        if (costate_b) (*costate_b)[k][i] = btl;
-        if (grad) (*grad)[k][i] = btl - 2.0 * alpha_ * inv_k * u[k][i];
-      }
+  // Costate, backward from Tf: lambda_K = C^T g_K, lambda_k = A_d^T lambda_{k+1} + C^T g_k, and
+  // dPhi/du_k = B_d^T lambda_{k+1} - (2 alpha / K) u_k. A separation time inside interval k,
+  // s = A_j s_k + B_j u_k, adds A_j^T C^T g to lambda_k and B_j^T C^T g to dPhi/du_k.
+  if (grad) grad->assign(steps_, std::vector<Eigen::Vector2d>(n_));
+  if (costate_b) costate_b->assign(steps_, std::vector<Eigen::Vector2d>(n_));
+  const double control_weight = 2.0 * alpha_ * inv_k;
+  for (int i = 0; i < n_; ++i) {
+    switch (discrete_[i].ad.rows()) {
+      case 2:
+        CostateVehicle<2>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+        break;
+      case 4:
+        CostateVehicle<4>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+        break;
+      default:
+        CostateVehicle<Eigen::Dynamic>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
     }
   }
   return value;
 }
 
 void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultipliers& mult) const {
-  const sim::NetworkPositions positions = Rollout(u);
+  std::vector<Eigen::Vector2d> fine;
+  FlatRollout(u, fine);
+  auto gap = [&](int m, int i, int l) {
+    return Required(m, i, l) + mult.margin - (fine[m * n_ + i] - fine[m * n_ + l]).norm();
+  };
   for (auto& [key, gamma] : mult.gamma) {
-    const int k = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
-    const int i = static_cast<int>((key / n_) % n_);
-    const int l = static_cast<int>(key % n_);
-    const double r = radii_[i] + radii_[l];
-    gamma = std::max(
-        0.0, gamma + mult.rho * (r * r - (positions[k][i] - positions[k][l]).squaredNorm()));
+    const int m = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
+    gamma = std::max(0.0, gamma + mult.rho * gap(m, static_cast<int>((key / n_) % n_),
+                                                 static_cast<int>(key % n_)));
   }
-  for (int k = 0; k < steps_; ++k) {
-    ForNearPairs(positions[k], 0.0, [&](int i, int l, double c) {
-      if (c > 0.0) mult.gamma.try_emplace(Key(k, i, l), mult.rho * c);
+  std::vector<int> order;
+  for (int m = 0; m < steps_ * substeps_; ++m) {
+    ForNearPairs(m, &fine[m * n_], mult.margin, order, [&](int i, int l, double) {
+      mult.gamma.try_emplace(Key(m, i, l), mult.rho * gap(m, i, l));
     });
   }
-  std::erase_if(mult.gamma, [](const auto& entry) { return entry.second == 0.0; });
+  std::erase_if(mult.gamma, [](const auto& entry) { return entry.second <= 0.0; });
 }
 
 }  // namespace trackcover::planners

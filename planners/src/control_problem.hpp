@@ -7,6 +7,11 @@
 //   c_il = (r_i + r_l)^2 - ||s_i - s_l||^2 <= 0.
 // The gradient comes from the discrete Euler-Lagrange (costate) recursion, integrated backward
 // from Tf, which is O(n K) per evaluation (the paper's nested integrals as running sums).
+// Separation is required at `separation_substeps` evenly spaced times inside every control
+// interval (the world's steps, when a control is held for several), not only at its ends:
+// two sensors passing one another can touch in between. A pair that starts closer than
+// r_i + r_l cannot part at once: until it can, the distance it must keep grows from its start
+// at half the rate the vehicles surely reach, so the constraint is always one a control meets.
 #include <Eigen/Core>
 #include <cstdint>
 #include <span>
@@ -21,9 +26,14 @@ namespace trackcover::planners {
 
 using ControlPlan = std::vector<std::vector<Eigen::Vector2d>>;  // [k][i], k = 0..K-1
 
-// Multipliers and penalty weight of the augmented Lagrangian; only active pairs are stored.
+// The augmented Lagrangian of the separation constraints, written in distance,
+//   h_il = r_i + r_l + margin - ||s_i - s_l|| <= 0 (m),
+// the same feasible set as eq. 16's c_il <= 0 (plus a margin). In metres, the push apart does
+// not vanish as two sensors meet, as dc/ds = -2 (s_i - s_l) does; the margin lets a finite
+// weight reach c_il <= 0 exactly. rho = 0 turns the term off. Only active pairs keep a gamma.
 struct SeparationMultipliers {
-  double rho = 1e-2;
+  double rho = 0.0;                                 // 1/m^2 per step
+  double margin = 0.0;                              // m
   std::unordered_map<std::uint64_t, double> gamma;  // key (k * n + i) * n + l, i < l
 };
 
@@ -32,30 +42,40 @@ struct ProblemValue {
   double coverage = 0.0;       // J on the planner grid: (1/K) sum_k sum_i P_d
   double control_cost = 0.0;   // (1/K) sum_k alpha |u_k|^2
   double penalty = 0.0;        // (1/K) sum_k AL_k
-  double max_violation = 0.0;  // max c_il over k = 1..K (clipped at 0), m^2
+  double max_violation = 0.0;  // max c_il over the separation times (clipped at 0), m^2
 };
 
 class ControlProblem {
  public:
   // coverage holds f_X at the planner times: index first_step + k - 1 is t_k of this problem.
   ControlProblem(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
-                 const sim::FastCoverage& coverage, int first_step, int steps, double alpha);
+                 const sim::FastCoverage& coverage, int first_step, int steps, double alpha,
+                 int separation_substeps = 1);
 
   int NumVehicles() const { return n_; }
   int NumSteps() const { return steps_; }
   double StepSeconds() const { return dt_; }
   const sim::DiscreteDynamics& Dynamics(int i) const { return discrete_[i]; }
+  // Vehicle i's ZOH over the first (j + 1) / h of a step, j = 0..h-1 (j = h - 1: Dynamics(i)).
+  const sim::DiscreteDynamics& PartialDynamics(int i, int j) const { return partial_[i][j]; }
+
+  int SeparationSubsteps() const { return substeps_; }
 
   // Positions s_i(t_k) for k = 1..K (row k - 1).
   sim::NetworkPositions Rollout(const ControlPlan& u) const;
+  // Positions at the separation times: row k * h + j is t_k + (j + 1) (t_{k+1} - t_k) / h.
+  sim::NetworkPositions FineRollout(const ControlPlan& u) const;
   // Phi and, if grad is given, dPhi/du (the costate is returned through `costate_b`, the
   // per-step B_d^T lambda_{k+1} products, when asked for: VIM's control law needs it).
   ProblemValue Evaluate(const ControlPlan& u, const SeparationMultipliers& multipliers,
                         ControlPlan* grad = nullptr, ControlPlan* costate_b = nullptr) const;
-  // gamma <- max(0, gamma + rho c) for every pair that is active or violated.
+  // gamma <- max(0, gamma + rho h) for every pair that is active or violated.
   void UpdateMultipliers(const ControlPlan& u, SeparationMultipliers& multipliers) const;
-  // Separation violation and its gradient terms at one time row.
-  double MaxViolation(const sim::NetworkPositions& positions) const;
+  // max c_il (m^2, clipped at 0) over the separation times of the plan u, against the
+  // distance imposed there (r_i + r_l, or less while a pair that starts too close parts).
+  double MaxViolation(const ControlPlan& u) const;
+  // The distance pair (i, l), i < l, must keep at separation-time row m.
+  double Required(int m, int i, int l) const;
 
   const std::vector<double>& Radii() const { return radii_; }
   const sim::FastCoverage& Coverage() const { return coverage_; }
@@ -64,15 +84,20 @@ class ControlProblem {
   double Alpha() const { return alpha_; }
 
  private:
-  // Calls f(i, l, c) for every pair whose FoVs are within `slack` metres of touching.
+  // Calls f(i, l, d2) for every pair whose FoVs are within `slack` metres of touching, d2 the
+  // squared distance of the sensors, at separation-time row m; `order` is scratch space.
   template <typename F>
-  void ForNearPairs(const std::vector<Eigen::Vector2d>& row, double slack, F&& f) const;
+  void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, std::vector<int>& order,
+                    F&& f) const;
+  // The separation-time positions, row-major: fine[m * n + i].
+  void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
   std::uint64_t Key(int k, int i, int l) const {
     return (static_cast<std::uint64_t>(k) * n_ + i) * n_ + l;
   }
 
   int n_;
   int steps_;
+  int substeps_;
   int first_step_;
   double dt_;
   double alpha_;
@@ -80,6 +105,9 @@ class ControlProblem {
   std::vector<double> radii_;
   std::vector<Eigen::VectorXd> initial_;
   std::vector<sim::DiscreteDynamics> discrete_;
+  std::vector<std::vector<sim::DiscreteDynamics>> partial_;  // [i][j]: over (j + 1) / h of a step
+  // Required distance per row while a pair that starts too close parts; key i * n + l.
+  std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
   const sim::FastCoverage& coverage_;
 };
 

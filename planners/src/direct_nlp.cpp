@@ -12,12 +12,15 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// One pair of vehicles at one step whose separation is an explicit constraint.
+// One pair of vehicles at one separation time whose distance is an explicit constraint.
 struct PairStep {
-  int k;  // 0-based row: time t_{k+1}
+  int k;  // control interval: from t_k to t_{k+1}
+  int j;  // separation time (j + 1) / h into it; j = h - 1 is t_{k+1}, a state variable
   int i;
   int l;
-  bool operator<(const PairStep& o) const { return std::tie(k, i, l) < std::tie(o.k, o.i, o.l); }
+  bool operator<(const PairStep& o) const {
+    return std::tie(k, j, i, l) < std::tie(o.k, o.j, o.i, o.l);
+  }
 };
 
 class DirectNlp : public Ipopt::TNLP {
@@ -57,7 +60,7 @@ class DirectNlp : public Ipopt::TNLP {
       nnz_jac_g += steps * (nx + 2 * nx) + (steps - 1) * nx * nx;
     }
     m += static_cast<Index>(pairs_.size());
-    nnz_jac_g += 4 * static_cast<Index>(pairs_.size());
+    for (const PairStep& p : pairs_) nnz_jac_g += PairColumns(p, nullptr);
     nnz_h_lag = 0;
     index_style = C_STYLE;
     return true;
@@ -127,7 +130,7 @@ class DirectNlp : public Ipopt::TNLP {
     }
     for (const PairStep& p : pairs_) {
       const double r = problem_.Radii()[p.i] + problem_.Radii()[p.l];
-      g[row++] = r * r - (Position(x, p.i, p.k) - Position(x, p.l, p.k)).squaredNorm();
+      g[row++] = r * r - (PairPosition(x, p.i, p) - PairPosition(x, p.l, p)).squaredNorm();
     }
     return true;
   }
@@ -162,16 +165,17 @@ class DirectNlp : public Ipopt::TNLP {
     for (const PairStep& p : pairs_) {
       const Eigen::Vector2d diff =
           values == nullptr ? Eigen::Vector2d::Zero()
-                            : Eigen::Vector2d(Position(x, p.i, p.k) - Position(x, p.l, p.k));
-      const Index cols_of[4] = {S(p.i, p.k), S(p.i, p.k) + 1, S(p.l, p.k), S(p.l, p.k) + 1};
-      const double vals[4] = {-2 * diff.x(), -2 * diff.y(), 2 * diff.x(), 2 * diff.y()};
-      for (int q = 0; q < 4; ++q, ++e) {
+                            : Eigen::Vector2d(PairPosition(x, p.i, p) - PairPosition(x, p.l, p));
+      std::vector<std::pair<Index, double>> entries;
+      PairColumns(p, &entries, diff);
+      for (const auto& [col, v] : entries) {
         if (values == nullptr) {
           rows[e] = row;
-          cols[e] = cols_of[q];
+          cols[e] = col;
         } else {
-          values[e] = vals[q];
+          values[e] = v;
         }
+        ++e;
       }
       ++row;
     }
@@ -204,6 +208,50 @@ class DirectNlp : public Ipopt::TNLP {
   Index U(int i, int k) const { return S(i, k) + Nx(i); }
   Eigen::Vector2d Position(const Number* x, int i, int k) const {
     return {x[S(i, k)], x[S(i, k) + 1]};
+  }
+  bool AtStepEnd(const PairStep& p) const { return p.j == problem_.SeparationSubsteps() - 1; }
+  // Vehicle i's position at the pair's time: a state variable at the interval's end, else
+  // A_j s_k + B_j u_k of the interval's start state and its control.
+  Eigen::Vector2d PairPosition(const Number* x, int i, const PairStep& p) const {
+    if (AtStepEnd(p)) return Position(x, i, p.k);
+    const sim::DiscreteDynamics& d = problem_.PartialDynamics(i, p.j);
+    const Eigen::VectorXd start =
+        p.k == 0 ? initial_[i]
+                 : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x + S(i, p.k - 1), Nx(i)));
+    const Eigen::Map<const Eigen::Vector2d> u(x + U(i, p.k));
+    return (d.ad * start + d.bd * u).head<2>();
+  }
+  // The constraint's Jacobian entries (column, value) with diff = s_i - s_l at its time, in a
+  // fixed order; returns how many there are.
+  Index PairColumns(const PairStep& p, std::vector<std::pair<Index, double>>* entries,
+                    const Eigen::Vector2d& diff = Eigen::Vector2d::Zero()) const {
+    Index count = 0;
+    for (const auto& [vehicle, sign] : {std::pair{p.i, -2.0}, std::pair{p.l, 2.0}}) {
+      // dc/ds = sign * diff^T C, C the position rows of the state.
+      if (AtStepEnd(p)) {
+        if (entries) {
+          entries->push_back({S(vehicle, p.k), sign * diff.x()});
+          entries->push_back({S(vehicle, p.k) + 1, sign * diff.y()});
+        }
+        count += 2;
+        continue;
+      }
+      const sim::DiscreteDynamics& d = problem_.PartialDynamics(vehicle, p.j);
+      const Eigen::RowVectorXd via_state = sign * diff.transpose() * d.ad.topRows<2>();
+      const Eigen::RowVector2d via_control = sign * diff.transpose() * d.bd.topRows<2>();
+      if (p.k > 0) {
+        for (int q = 0; q < Nx(vehicle); ++q) {
+          if (entries) entries->push_back({S(vehicle, p.k - 1) + q, via_state[q]});
+          ++count;
+        }
+      }
+      if (entries) {
+        entries->push_back({U(vehicle, p.k), via_control.x()});
+        entries->push_back({U(vehicle, p.k) + 1, via_control.y()});
+      }
+      count += 2;
+    }
+    return count;
   }
 
   // Phi without the penalty: (1/K) sum_k [sum_i P_d - alpha |u_k|^2]; adds dPhi/dx to grad.
@@ -238,17 +286,18 @@ class DirectNlp : public Ipopt::TNLP {
   std::vector<Index> offset_;
 };
 
-// Pair-steps within `slack` metres of touching in the rollout of `u`.
+// Pair-steps within `slack` metres of touching in the rollout of `u`, at every separation time.
 std::set<PairStep> NearPairs(const ControlProblem& problem, const ControlPlan& u, double slack) {
-  const sim::NetworkPositions positions = problem.Rollout(u);
+  const sim::NetworkPositions fine = problem.FineRollout(u);
+  const int h = problem.SeparationSubsteps();
   std::set<PairStep> pairs;
   const int n = problem.NumVehicles();
-  for (int k = 0; k < problem.NumSteps(); ++k) {
+  for (std::size_t m = 0; m < fine.size(); ++m) {
     for (int i = 0; i < n; ++i) {
       for (int l = i + 1; l < n; ++l) {
         const double reach = problem.Radii()[i] + problem.Radii()[l] + slack;
-        if ((positions[k][i] - positions[k][l]).squaredNorm() < reach * reach) {
-          pairs.insert({k, i, l});
+        if ((fine[m][i] - fine[m][l]).squaredNorm() < reach * reach) {
+          pairs.insert({static_cast<int>(m) / h, static_cast<int>(m) % h, i, l});
         }
       }
     }

@@ -34,8 +34,13 @@ PlannerEntry DirectPlannerEntry() {
     return std::make_unique<OptimalControlPlanner>(
         "direct", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           DirectResult r = SolveDirect(problem, initial, settings);
-          return OptimisedPlan{std::move(r.controls), r.iterations, r.converged,
-                               std::move(r.objective_history)};
+          return OptimisedPlan{std::move(r.controls),
+                               r.iterations,
+                               r.converged,
+                               std::move(r.objective_history),
+                               {},
+                               {},
+                               {}};
         });
   };
   return entry;

@@ -137,18 +137,22 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                         int first_plan_step, ControlPlan initial) {
   const sim::FastCoverage& coverage = context_.UniformTimeCoverage(plan_steps_);
   const ControlProblem problem(scenario, states, coverage, first_plan_step,
-                               plan_steps_ - first_plan_step, alpha_);
+                               plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
   report_.iterations += result.iterations;
   report_.converged = result.converged;
-  report_.objective_history.insert(report_.objective_history.end(),
-                                   result.objective_history.begin(),
-                                   result.objective_history.end());
+  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  append(report_.objective_history, result.objective_history);
+  append(report_.coverage_history, result.coverage_history);
+  append(report_.violation_history, result.violation_history);
+  append(report_.control_change_history, result.control_change_history);
   const int from_step = first_plan_step * hold_;
   const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
   const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
-  const double start_violation = problem.MaxViolation(problem.Rollout(initial));
-  const double final_violation = problem.MaxViolation(problem.Rollout(result.controls));
+  const double start_violation = problem.MaxViolation(initial);
+  const double final_violation = problem.MaxViolation(result.controls);
   // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
   // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
   // violation is what max_constraint_violation reports.

@@ -18,6 +18,9 @@ struct OptimisedPlan {
   int iterations = 0;
   bool converged = false;
   std::vector<double> objective_history;
+  std::vector<double> coverage_history;  // the three below may be empty
+  std::vector<double> violation_history;
+  std::vector<double> control_change_history;
 };
 
 // Solves the problem from an initial guess.

@@ -3,8 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "box_quasi_newton.hpp"
+
 namespace trackcover::planners {
 namespace {
+
+Eigen::VectorXd Flatten(const ControlPlan& u) {
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  Eigen::VectorXd x(static_cast<Eigen::Index>(2 * n * u.size()));
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      x.segment<2>(static_cast<Eigen::Index>(2 * (k * n + i))) = u[k][i];
+  }
+  return x;
+}
+
+void Unflatten(const Eigen::VectorXd& x, ControlPlan& u) {
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      u[k][i] = x.segment<2>(static_cast<Eigen::Index>(2 * (k * n + i)));
+  }
+}
 
 double Dot(const ControlPlan& a, const ControlPlan& b) {
   double sum = 0.0;
@@ -14,7 +34,7 @@ double Dot(const ControlPlan& a, const ControlPlan& b) {
   return sum;
 }
 
-// The Hamiltonian's maximiser over the box, per step and vehicle.
+// The Hamiltonian's maximiser over the box, per step and vehicle (eq. 23).
 ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int steps) {
   ControlPlan target = costate_b;
   for (auto& row : target) {
@@ -29,15 +49,88 @@ ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int
   return target;
 }
 
-// sat(u + sigma g): the gradient step projected onto the control bounds.
-ControlPlan ProjectedTarget(const ControlPlan& u, const ControlPlan& grad, double sigma) {
-  ControlPlan direction = u;
-  for (std::size_t k = 0; k < u.size(); ++k) {
-    for (std::size_t i = 0; i < u[k].size(); ++i) {
-      direction[k][i] = (u[k][i] + sigma * grad[k][i]).cwiseMax(-1.0).cwiseMin(1.0);
+void Record(VimResult& result, const ProblemValue& value, double control_change = 0.0) {
+  result.merit_history.push_back(value.merit);
+  result.coverage_history.push_back(value.coverage);
+  result.violation_history.push_back(value.max_violation);
+  result.control_change_history.push_back(control_change);
+}
+
+// One round at fixed multipliers: the relaxed eq. 23 iteration. Returns whether it converged.
+bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                      const VimSettings& settings, ControlPlan& u, VimResult& result) {
+  const int steps = problem.NumSteps();
+  ControlPlan grad, costate_b;
+  ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
+  ++result.evaluations;
+  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+    ControlPlan direction = HamiltonianMaximiser(costate_b, problem.Alpha(), steps);
+    double max_step = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      for (std::size_t i = 0; i < u[k].size(); ++i) {
+        direction[k][i] -= u[k][i];
+        max_step = std::max(max_step, direction[k][i].cwiseAbs().maxCoeff());
+      }
+    }
+    // u* maximises the concave Hamiltonian, so u* - u is an ascent direction; the slope is the
+    // Hamiltonian gap, zero exactly at a point that meets the conditions with the bounds.
+    const double slope = Dot(grad, direction);
+    if (slope <= 1e-12 * std::max(std::abs(value.merit), 1e-300) || max_step == 0.0) return true;
+    double beta = 1.0;
+    ControlPlan candidate = u;
+    ProblemValue candidate_value;
+    bool accepted = false;
+    for (; beta >= 1e-7; beta *= 0.5) {
+      for (int k = 0; k < steps; ++k) {
+        for (std::size_t i = 0; i < u[k].size(); ++i) {
+          candidate[k][i] = u[k][i] + beta * direction[k][i];
+        }
+      }
+      candidate_value = problem.Evaluate(candidate, multipliers, &grad, &costate_b);
+      ++result.evaluations;
+      if (candidate_value.merit >= value.merit + 1e-4 * beta * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      problem.Evaluate(u, multipliers, &grad, &costate_b);  // restore the costate at u
+      return true;  // no ascent left at this resolution: a stationary point
+    }
+    const double merit_change =
+        std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-300);
+    u = std::move(candidate);
+    value = candidate_value;
+    ++result.iterations;
+    Record(result, value, beta * max_step);
+    if (merit_change < settings.tolerance_merit && beta * max_step < settings.tolerance_control) {
+      return true;
     }
   }
-  return direction;
+  return false;
+}
+
+// One round at fixed multipliers: projected L-BFGS on -Phi with the costate gradient.
+bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                      const VimSettings& settings, ControlPlan& u, VimResult& result) {
+  ControlPlan grad;
+  ProblemValue last;  // of the latest evaluation: the accepted point when on_iteration runs
+  const BoxObjective negative_merit = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    Unflatten(x, u);
+    last = problem.Evaluate(u, multipliers, g ? &grad : nullptr);
+    if (g) *g = -Flatten(grad);
+    return -last.merit;
+  };
+  BoxQuasiNewtonSettings qn;
+  qn.max_iterations = settings.max_iterations;
+  qn.tolerance_f = settings.tolerance_merit;
+  qn.tolerance_step = settings.tolerance_control;
+  qn.on_iteration = [&](double change) { Record(result, last, change); };
+  const BoxQuasiNewtonResult solved = MinimiseOnBox(negative_merit, Flatten(u), -1.0, 1.0, qn);
+  Unflatten(solved.x, u);
+  result.iterations += solved.iterations;
+  result.evaluations += solved.evaluations;
+  return solved.converged;
 }
 
 }  // namespace
@@ -46,107 +139,33 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
+  multipliers.margin = settings.margin;
   ControlPlan u = std::move(initial);
-  ControlPlan grad, costate_b;
-  ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
-  result.merit_history.push_back(value.merit);
-  result.coverage_history.push_back(value.coverage);
-  const int steps = problem.NumSteps();
-  double previous_violation = -1.0;
-  double grad_max = 0.0;
-  for (const auto& row : grad) {
-    for (const Eigen::Vector2d& g : row) grad_max = std::max(grad_max, g.cwiseAbs().maxCoeff());
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = v.cwiseMax(-1.0).cwiseMin(1.0);
   }
-  // First spectral step: the largest gradient component moves u by 1.
-  const double sigma_scale = grad_max > 0.0 ? 1.0 / grad_max : 1.0;
-  double sigma = sigma_scale;
-
+  ProblemValue value = problem.Evaluate(u, multipliers);
+  Record(result, value);
+  double previous_violation = -1.0;
   for (int round = 0; round < settings.max_rounds; ++round) {
-    bool round_converged = false;
-    for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-      // sigma = K / (2 alpha) gives eq. 23 exactly, u* = sat(K B^T lambda / (2 alpha)); the
-      // spectral step sigma_BB relaxes it to sat(u + sigma dPhi/du), same costate, same bounds.
-      ControlPlan direction = settings.update == VimUpdate::kHamiltonian
-                                  ? HamiltonianMaximiser(costate_b, problem.Alpha(), steps)
-                                  : ProjectedTarget(u, grad, sigma);
-      double max_step = 0.0;
-      for (int k = 0; k < steps; ++k) {
-        for (std::size_t i = 0; i < u[k].size(); ++i) {
-          direction[k][i] -= u[k][i];
-          max_step = std::max(max_step, direction[k][i].cwiseAbs().maxCoeff());
-        }
-      }
-      // u* maximises the concave Hamiltonian, so u* - u is an ascent direction of Phi.
-      const double slope = Dot(grad, direction);
-      // slope is the Hamiltonian gap sum_k H(u*) - H(u) >= 0 (to first order), zero exactly at
-      // a point that meets the Euler-Lagrange conditions with the bounds: the stationarity test.
-      if (slope <= settings.tolerance_gap * std::max(std::abs(value.merit), 1e-12) ||
-          max_step == 0.0) {
-        round_converged = true;
-        break;
-      }
-      double beta = 1.0;
-      bool accepted = false;
-      ControlPlan candidate = u;
-      ProblemValue candidate_value;
-      while (beta >= 1e-7) {
-        for (int k = 0; k < steps; ++k) {
-          for (std::size_t i = 0; i < u[k].size(); ++i) {
-            candidate[k][i] = u[k][i] + beta * direction[k][i];
-          }
-        }
-        candidate_value = problem.Evaluate(candidate, multipliers);
-        ++result.evaluations;
-        if (candidate_value.merit >= value.merit + 1e-4 * beta * slope) {
-          accepted = true;
-          break;
-        }
-        beta *= 0.5;
-      }
-      if (!accepted) {
-        round_converged = true;  // no ascent left at machine resolution: a stationary point
-        break;
-      }
-      const double merit_change =
-          std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-12);
-      const double control_change = beta * max_step;
-      ControlPlan previous_u = std::move(u);
-      ControlPlan previous_grad = grad;
-      u = std::move(candidate);
-      value = problem.Evaluate(u, multipliers, &grad, &costate_b);
-      // Barzilai-Borwein step for the ascent: sigma = s.s / (-s.y).
-      double ss = 0.0, sy = 0.0;
-      for (int k = 0; k < steps; ++k) {
-        for (std::size_t i = 0; i < u[k].size(); ++i) {
-          const Eigen::Vector2d step = u[k][i] - previous_u[k][i];
-          ss += step.squaredNorm();
-          sy += step.dot(grad[k][i] - previous_grad[k][i]);
-        }
-      }
-      sigma = sy < 0.0 ? std::clamp(ss / -sy, 1e-3 * sigma_scale, 1e9 * sigma_scale)
-                       : 1e3 * sigma_scale;
-      ++result.evaluations;
-      ++result.iterations;
-      result.merit_history.push_back(value.merit);
-      result.coverage_history.push_back(value.coverage);
-      if (beta == 1.0 && merit_change < settings.tolerance_merit &&
-          control_change < settings.tolerance_control) {
-        round_converged = true;
-        break;
-      }
-    }
-    if (value.max_violation <= settings.max_violation) {
-      result.converged = round_converged;
-      break;
-    }
-    // Separation still violated: raise the multipliers (and the weight if progress is slow).
+    result.round_starts.push_back(static_cast<int>(result.merit_history.size()) - 1);
+    ++result.rounds;
+    VimSettings rs = settings;
+    if (round > 0) rs.max_iterations = settings.round_iterations;
+    const bool round_converged = settings.update == VimUpdate::kHamiltonian
+                                     ? HamiltonianRound(problem, multipliers, rs, u, result)
+                                     : QuasiNewtonRound(problem, multipliers, rs, u, result);
+    value = problem.Evaluate(u, multipliers);
+    result.converged = round_converged && value.max_violation <= settings.max_violation;
+    if (value.max_violation <= settings.max_violation) break;
+    // Separation still violated: move the multipliers, and raise the weight if progress is slow.
     if (previous_violation < 0.0 || value.max_violation > 0.25 * previous_violation) {
       multipliers.rho *= 10.0;
     }
     previous_violation = value.max_violation;
     problem.UpdateMultipliers(u, multipliers);
-    value = problem.Evaluate(u, multipliers, &grad, &costate_b);
-    result.converged = false;
+    value = problem.Evaluate(u, multipliers);
+    Record(result, value);
   }
   result.controls = std::move(u);
   result.value = value;

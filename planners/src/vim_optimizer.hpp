@@ -1,41 +1,55 @@
 #pragma once
 // The variational iteration on the Euler-Lagrange conditions (eq. 19-26), made consistent
-// (READING-NOTES 6): each iteration integrates the state forward from T0, the costate
-// backward from Tf, takes the control that maximises the Hamiltonian pointwise,
-//   u* = sat(K B_d^T lambda / (2 alpha))            (eq. 23 with the bounds of eq. 2),
-// and moves towards it, u <- u + beta (u* - u), with beta halved until Phi rises (Armijo), so
-// no accepted iteration lowers the merit. The separation constraints enter through an
-// augmented Lagrangian whose multipliers gamma are updated between rounds.
+// (READING-NOTES 6): every iteration integrates the state forward from T0 and the costate
+// backward from Tf (lambda(Tf) = 0), which gives dPhi/du_k = B_d^T lambda_{k+1} - 2 alpha u_k / K,
+// and then corrects the control towards the conditions' fixed point
+//   u = sat(K B_d^T lambda / (2 alpha))            (eq. 23 with the bounds of eq. 2).
+// Two corrections share that fixed point:
+//  - kHamiltonian: u <- u + beta (u* - u) with u* the Hamiltonian's maximiser, beta halved until
+//    Phi rises (Armijo). The paper's update, relaxed so that it converges; with the paper's
+//    small alpha u* is bang-bang and the accepted beta is small, so progress is slow.
+//  - kQuasiNewton (default): the same costate gradient in a projected L-BFGS step
+//    (box_quasi_newton.hpp), whose fixed points are exactly those of eq. 23 with the bounds.
+// The separation constraints enter through an augmented Lagrangian (control_problem.hpp) whose
+// multipliers gamma are updated between rounds, its weight raised when progress is slow.
 #include <vector>
 
 #include "control_problem.hpp"
 
 namespace trackcover::planners {
 
-enum class VimUpdate {
-  kHamiltonian,       // u <- u + beta (u* - u), u* the Hamiltonian's maximiser (eq. 23)
-  kSpectralGradient,  // u* = sat(u + sigma dPhi/du) with a Barzilai-Borwein sigma
-};
+enum class VimUpdate { kHamiltonian, kQuasiNewton };
 
 struct VimSettings {
-  VimUpdate update = VimUpdate::kHamiltonian;
-  int max_iterations = 300;         // per augmented-Lagrangian round
-  int max_rounds = 8;               // multiplier updates
+  VimUpdate update = VimUpdate::kQuasiNewton;
+  // The first round, at the smallest weight, is where coverage is won; the later ones mostly
+  // part the sensors and need far fewer iterations (measured on paper_fig5, docs/vim.md).
+  int max_iterations = 300;         // in the first augmented-Lagrangian round
+  int round_iterations = 50;        // in each later round
+  int max_rounds = 10;              // multiplier updates
   double tolerance_merit = 1e-6;    // relative change of Phi
-  double tolerance_control = 1e-4;  // max |u change| per full-step iteration
-  double tolerance_gap = 1e-4;      // Hamiltonian gap relative to |Phi|
-  double max_violation = 1e-3;      // m^2: separation counted as met below this
-  double initial_rho = 1e-5;        // small: coverage first; tightened by 10x per slow round
+  double tolerance_control = 1e-6;  // max |u change| per iteration
+  double max_violation = 1e-3;      // m^2: separation counted as met at or below this
+  // Coverage first: the first round barely separates (sensors may pass through one another on
+  // the way to the belief's mass); the weight grows 10x per round that does not cut the
+  // violation by 4x. 1/m^2 per step against P_d gradients of ~1e-3 per m.
+  double initial_rho = 1e-5;
+  double margin = 0.01;  // m kept beyond r_i + r_l, so a finite weight reaches c_il <= 0
 };
 
 struct VimResult {
   ControlPlan controls;
   ProblemValue value;
   int iterations = 0;
-  int evaluations = 0;  // of Phi, with or without gradient
+  int rounds = 0;
+  int evaluations = 0;  // of Phi and its gradient
   bool converged = false;
-  std::vector<double> merit_history;     // Phi after every accepted iteration
-  std::vector<double> coverage_history;  // J (planner grid) alongside
+  // Per accepted iteration (the first entry is the start, and each multiplier update adds one):
+  std::vector<double> merit_history;           // Phi, non-decreasing within a round
+  std::vector<double> coverage_history;        // J on the planner grid
+  std::vector<double> violation_history;       // max c_il, m^2
+  std::vector<double> control_change_history;  // max |u change| (0 for the start and updates)
+  std::vector<int> round_starts;               // index where each round begins
 };
 
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings);

@@ -12,17 +12,32 @@ PlannerEntry VimPlannerEntry() {
       "geometric-transversals optimal control (section IV): Euler-Lagrange conditions solved by "
       "a consistent variational iteration, separation by augmented Lagrangian";
   entry.params = OptimalControlParams();
+  entry.params.push_back({"update",
+                          ParamType::kChoice,
+                          "quasi_newton",
+                          std::nullopt,
+                          std::nullopt,
+                          {"quasi_newton", "hamiltonian"},
+                          "control correction towards u = sat(K B^T lambda / 2 alpha): projected "
+                          "L-BFGS on the costate gradient, or the relaxed Hamiltonian maximiser"});
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
-                          "100",
+                          "300",
                           1.0,
                           1e6,
                           {},
-                          "iterations per augmented-Lagrangian round"});
+                          "iterations of the first augmented-Lagrangian round (coverage first)"});
+  entry.params.push_back({"round_iterations",
+                          ParamType::kInt,
+                          "50",
+                          1.0,
+                          1e6,
+                          {},
+                          "iterations of each later round (parting the sensors)"});
   entry.params.push_back(
       {"max_rounds",
        ParamType::kInt,
-       "4",
+       "10",
        1.0,
        1000.0,
        {},
@@ -33,20 +48,28 @@ PlannerEntry VimPlannerEntry() {
                           0.0,
                           1.0,
                           {},
-                          "converged when Phi changes by less than this (relative) and u by less "
-                          "than 100x this"});
+                          "a round ends when Phi changes by less than this (relative) in three "
+                          "iterations running, or no control moves by more than this"});
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;
+    settings.update = values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian
+                                                               : VimUpdate::kQuasiNewton;
     settings.max_iterations = values.Int("max_iterations");
+    settings.round_iterations = values.Int("round_iterations");
     settings.max_rounds = values.Int("max_rounds");
     settings.tolerance_merit = values.Double("tolerance");
-    settings.tolerance_control = 100.0 * values.Double("tolerance");
+    settings.tolerance_control = values.Double("tolerance");
     return std::make_unique<OptimalControlPlanner>(
         "vim", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           VimResult r = RunVim(problem, std::move(initial), settings);
-          return OptimisedPlan{std::move(r.controls), r.iterations, r.converged,
-                               std::move(r.merit_history)};
+          return OptimisedPlan{std::move(r.controls),
+                               r.iterations,
+                               r.converged,
+                               std::move(r.merit_history),
+                               std::move(r.coverage_history),
+                               std::move(r.violation_history),
+                               std::move(r.control_change_history)};
         });
   };
   return entry;

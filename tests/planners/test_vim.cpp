@@ -4,6 +4,8 @@
 #include <numbers>
 
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/planners/montecarlo.hpp"
+#include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
@@ -73,8 +75,7 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   }
   const double j_best = coverage.Objective(best, {5.0});
   INFO("vim J " << vim.objective << ", time-optimal J " << j_best);
-  // Within 2%: the sweep chatters near the optimum instead of settling (issue 4 note).
-  CHECK(vim.objective >= 0.98 * j_best);
+  CHECK(vim.objective >= 0.99 * j_best);
   CHECK(vim.objective <= j_best * (1.0 + 1e-3));  // nothing beats it
   CHECK((vim.positions.back()[0] - Eigen::Vector2d(100.0, 100.0)).norm() < 0.5);
   for (const auto& row : vim.controls) {
@@ -86,9 +87,8 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   for (std::size_t i = 1; i < history.size(); ++i) CHECK(history[i] >= history[i - 1]);
 }
 
-// Issue 4 asks for agreement to 2%; measured 2.3% (vim 0.885, direct 0.906): hidden from the
-// default run until VIM's iteration closes the gap. Run it with `test_planners "[known-gap]"`.
-TEST_CASE("vim and direct agree on a small case", "[.][known-gap][vim][direct]") {
+// Two independent solvers of the same problem (issue 4: within 2%); both start from u = 0.
+TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const planners::FlownPlan vim = Fly(scenario, "vim", {Param("init", "zero")});
   const planners::FlownPlan direct = Fly(scenario, "direct", {Param("init", "zero")});
@@ -98,10 +98,7 @@ TEST_CASE("vim and direct agree on a small case", "[.][known-gap][vim][direct]")
   CHECK(direct.max_separation_violation <= 1e-3);
 }
 
-// Issue 4 asks for violation <= 1e-3 m^2; measured 0.043 m^2 after 8 augmented-Lagrangian
-// rounds (the inner sweep stops at its iteration cap first). Hidden until that is fixed; run it
-// with `test_planners "[known-gap]"`.
-TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[.][known-gap][vim]") {
+TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[vim]") {
   // Four sensors 12 m around the mean, all pulled to it: without the constraint they would
   // stack; with it they stay at least r_i + r_l = 10 m apart at every step.
   const sim::Scenario scenario =
@@ -117,40 +114,49 @@ TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[.]
   CHECK(vim.pd_sum.back() > 2.0 * vim.pd_sum.front());
 }
 
-// Issue 4's claim. Measured: vim ends at or above grid, random and greedy, but the tuned
-// potential field (whose FoVs overlap, so eq. 15 counts shared probability twice) scores about
-// twice vim's J. Hidden until VIM moves the vehicles that start far from the pdf; run it with
-// `test_planners "[known-gap]"`.
-TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[.][known-gap][vim][paper]") {
+// Issue 4's claim (the paper's section V): on both paper scenarios, for every initial condition
+// tried, VIM with its defaults ends above every baseline, and keeps the FoVs apart.
+TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper]") {
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   for (const char* file : {"paper_fig5.yaml", "paper_fig4.yaml"}) {
-    sim::Scenario scenario =
+    const sim::Scenario base =
         sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + file);
-    scenario.seed = 11;
-    // A short run keeps the suite fast; the guarantee holds at any iteration count.
-    const planners::FlownPlan vim =
-        Fly(scenario, "vim", {Param("max_iterations", "30"), Param("max_rounds", "1")});
-    for (const std::string& name : registry.Names()) {
-      if (name == "vim" || name == "direct") continue;
-      const planners::FlownPlan baseline = Fly(scenario, name);
-      INFO(file << ": vim " << vim.objective << ", " << name << " " << baseline.objective);
-      CHECK(vim.objective >= baseline.objective);
+    const planners::PlanningContext context(base);
+    for (const std::uint64_t seed : {11u, 12u}) {
+      const auto fly = [&](const std::string& name) {
+        const sim::Scenario condition = planners::ConditionScenario(base, name, seed);
+        const planners::PlannerEntry& entry = *registry.Find(name);
+        auto planner = entry.make(
+            context, planners::ValidateParams(name, entry.params, condition.planner.params));
+        return planners::FlyPlan(context, *planner, condition);
+      };
+      const planners::FlownPlan vim = fly("vim");
+      INFO(file << " seed " << seed << ": vim J " << vim.objective << ", imposed violation "
+                << vim.report.max_constraint_violation);
+      CHECK(vim.report.max_constraint_violation <= 1e-3);
+      for (const auto& row : vim.controls) {
+        for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
+      }
+      for (const std::string& name : registry.Names()) {
+        if (name == "vim" || name == "direct") continue;
+        const planners::FlownPlan baseline = fly(name);
+        INFO(name << " J " << baseline.objective);
+        CHECK(vim.objective > baseline.objective);
+      }
     }
   }
 }
 
-TEST_CASE("vim never ends below its greedy start on the paper scenarios", "[vim][paper]") {
-  for (const char* file : {"paper_fig5.yaml", "paper_fig4.yaml"}) {
-    sim::Scenario scenario =
-        sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + file);
-    scenario.seed = 11;
-    const planners::FlownPlan vim =
-        Fly(scenario, "vim", {Param("max_iterations", "30"), Param("max_rounds", "1")});
-    const planners::FlownPlan greedy = Fly(scenario, "greedy");
-    INFO(file << ": vim " << vim.objective << ", greedy " << greedy.objective);
-    CHECK(vim.objective >= greedy.objective);
-    for (const auto& row : vim.controls) {
-      for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
-    }
-  }
+TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]") {
+  // One iteration of one round: far from converged, and the separation weight has barely
+  // started, so the optimiser's plan may well be worse than greedy's; the flown plan never is.
+  sim::Scenario scenario =
+      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  scenario.seed = 11;
+  const planners::FlownPlan vim = Fly(
+      scenario, "vim",
+      {Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
+  const planners::FlownPlan greedy = Fly(scenario, "greedy");
+  INFO("vim " << vim.objective << ", greedy " << greedy.objective);
+  CHECK(vim.objective >= greedy.objective);
 }

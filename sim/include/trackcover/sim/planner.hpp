@@ -24,8 +24,13 @@ struct PlanReport {
   int iterations = 0;
   bool converged = true;                  // reactive planners have nothing to converge
   double max_constraint_violation = 0.0;  // max (r_i + r_l)^2 - ||s_i - s_l||^2 in its plan, m^2
-  std::vector<double> objective_history;  // J per accepted iteration, where it iterates
-  double plan_seconds = 0.0;              // its own time in Setup, shared precomputation apart
+  // Per accepted iteration, where it iterates (vim: Phi = J - control cost - separation
+  // penalty, which never falls within an augmented-Lagrangian round; greedy: J per site):
+  std::vector<double> objective_history;
+  std::vector<double> coverage_history;        // J on the planner's own time grid
+  std::vector<double> violation_history;       // max (r_i + r_l)^2 - ||s_i - s_l||^2, m^2
+  std::vector<double> control_change_history;  // max |u change| of the iteration
+  double plan_seconds = 0.0;                   // its own time in Setup, shared precomputation apart
 };
 
 class Planner {

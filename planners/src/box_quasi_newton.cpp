@@ -1,0 +1,124 @@
+#include "box_quasi_newton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace trackcover::planners {
+namespace {
+
+struct Correction {
+  Eigen::VectorXd s, y;
+  double rho;  // 1 / (y.s)
+};
+
+// The L-BFGS two-loop product -H q on the free variables only.
+Eigen::VectorXd Direction(const std::deque<Correction>& memory, const Eigen::VectorXd& q_free,
+                          const Eigen::Array<bool, Eigen::Dynamic, 1>& free) {
+  Eigen::VectorXd q = q_free;
+  std::vector<double> a(memory.size());
+  for (std::size_t j = memory.size(); j-- > 0;) {
+    a[j] = memory[j].rho * memory[j].s.dot(q);
+    q -= a[j] * memory[j].y;
+    q = free.select(q, 0.0);
+  }
+  const Correction& newest = memory.back();
+  q *= newest.s.dot(newest.y) / newest.y.squaredNorm();
+  for (std::size_t j = 0; j < memory.size(); ++j) {
+    const double b = memory[j].rho * memory[j].y.dot(q);
+    q += (a[j] - b) * memory[j].s;
+    q = free.select(q, 0.0);
+  }
+  return -q;
+}
+
+}  // namespace
+
+BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, double lower,
+                                   double upper, const BoxQuasiNewtonSettings& settings) {
+  BoxQuasiNewtonResult result;
+  Eigen::VectorXd x = x0.cwiseMax(lower).cwiseMin(upper);
+  Eigen::VectorXd g(x.size());
+  double fx = f(x, &g);
+  ++result.evaluations;
+  result.history.push_back(fx);
+  std::deque<Correction> memory;
+  int quiet_iterations = 0;
+  Eigen::VectorXd g_new(x.size());
+  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+    const Eigen::VectorXd projected_step = (x - g).cwiseMax(lower).cwiseMin(upper) - x;
+    const double stationarity = projected_step.cwiseAbs().maxCoeff();
+    if (stationarity == 0.0) {
+      result.converged = true;
+      break;
+    }
+    // Bertsekas' binding set: at (or within eps of) a bound, pushed outward.
+    const double eps = std::min(1e-3 * (upper - lower), stationarity);
+    const Eigen::Array<bool, Eigen::Dynamic, 1> free =
+        !(((x.array() <= lower + eps) && (g.array() > 0.0)) ||
+          ((x.array() >= upper - eps) && (g.array() < 0.0)));
+    const Eigen::VectorXd g_free = free.select(g, 0.0);
+    Eigen::VectorXd d;
+    if (!memory.empty()) d = Direction(memory, g_free, free);
+    if (memory.empty() || g_free.dot(d) >= 0.0) {
+      // No curvature yet (or it lost descent): a steepest step that moves one variable by the
+      // box's width, which the search then shortens.
+      memory.clear();
+      d = -g_free * ((upper - lower) / std::max(g_free.cwiseAbs().maxCoeff(), 1e-300));
+    }
+    // Binding variables never move; a zero direction there means only they could improve.
+    if (d.cwiseAbs().maxCoeff() == 0.0) {
+      d = projected_step;
+    }
+    double t = 1.0;
+    bool accepted = false;
+    Eigen::VectorXd x_new;
+    double f_new = fx;
+    for (int backtrack = 0; backtrack < 40; ++backtrack, t *= 0.5) {
+      x_new = (x + t * d).cwiseMax(lower).cwiseMin(upper);
+      const double decrease = g.dot(x_new - x);
+      if (decrease >= 0.0) continue;
+      f_new = f(x_new, &g_new);  // the gradient costs little beside f and is kept if accepted
+      ++result.evaluations;
+      if (f_new <= fx + 1e-4 * decrease) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      if (!memory.empty()) {
+        memory.clear();  // retry from a steepest step before calling it stationary
+        continue;
+      }
+      result.converged = true;
+      break;
+    }
+    ++result.iterations;
+    Correction c{x_new - x, g_new - g, 0.0};
+    const double sy = c.s.dot(c.y);
+    // Curvature condition: f is not convex, so pairs that would break H's positivity are
+    // skipped rather than damped.
+    if (sy > 1e-10 * c.s.norm() * c.y.norm()) {
+      c.rho = 1.0 / sy;
+      memory.push_back(std::move(c));
+      if (static_cast<int>(memory.size()) > settings.memory) memory.pop_front();
+    }
+    const double change = std::abs(f_new - fx) / std::max(std::abs(fx), 1e-300);
+    const double moved = (x_new - x).cwiseAbs().maxCoeff();
+    x = std::move(x_new);
+    g = g_new;
+    fx = f_new;
+    result.history.push_back(fx);
+    if (settings.on_iteration) settings.on_iteration(moved);
+    quiet_iterations = change < settings.tolerance_f ? quiet_iterations + 1 : 0;
+    if (quiet_iterations >= 3 || moved < settings.tolerance_step) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.x = std::move(x);
+  result.f = fx;
+  return result;
+}
+
+}  // namespace trackcover::planners

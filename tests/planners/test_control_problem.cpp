@@ -1,0 +1,153 @@
+// White-box tests of the optimal-control core: the costate gradient (with separation times
+// inside the control intervals) against finite differences, and the box quasi-Newton solver
+// against the optimality conditions of a convex problem.
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+#include <numbers>
+#include <random>
+
+#include "box_quasi_newton.hpp"
+#include "control_problem.hpp"
+#include "trackcover/planners/context.hpp"
+
+using namespace trackcover;
+
+namespace {
+
+// Three sensors within reach of one another, far (>= 60 sigma) from a still target, so P_d is
+// exactly zero and Phi is the smooth control cost and separation penalty alone.
+sim::Scenario CrowdedScenario(const sim::VehicleDynamics& dynamics) {
+  sim::Scenario s;
+  s.name = "crowded";
+  s.region = {0.0, 200.0, 0.0, 200.0};
+  s.t0 = 0.0;
+  s.tf = 4.0;
+  s.time_step = 0.1;
+  s.target.initial_mean = {150.0, 150.0};
+  s.target.initial_covariance = Eigen::Matrix2d::Identity();
+  sim::ManeuverInterval still;
+  still.start = 0.0;
+  still.end = 4.0;
+  still.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
+  still.speed = sim::ScalarDistribution::Uniform(0.0, 0.01);
+  s.target.intervals = {still};
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(30, 30), Eigen::Vector2d(36, 31), Eigen::Vector2d(33, 37)}) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = dynamics;
+    sensor.initial_position = p;
+    s.sensors.push_back(sensor);
+  }
+  return s;
+}
+
+std::vector<Eigen::VectorXd> Starts(const sim::Scenario& s) {
+  std::vector<Eigen::VectorXd> starts;
+  for (const sim::SensorSpec& sensor : s.sensors) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(sensor.dynamics.StateDim());
+    x.head<2>() = *sensor.initial_position;
+    starts.push_back(x);
+  }
+  return starts;
+}
+
+}  // namespace
+
+TEST_CASE("the costate gradient matches finite differences with separation inside intervals",
+          "[control]") {
+  for (const sim::VehicleDynamics& dynamics : {sim::VehicleDynamics::SingleIntegrator(4.0),
+                                               sim::VehicleDynamics::DoubleIntegrator(3.0, 0.5)}) {
+    const sim::Scenario scenario = CrowdedScenario(dynamics);
+    const planners::PlanningContext context(scenario);
+    const int steps = 10;  // 4 world steps per control, separation checked at each
+    const planners::ControlProblem problem(scenario, Starts(scenario),
+                                           context.UniformTimeCoverage(steps), 0, steps, 0.05, 4);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> uniform(-0.8, 0.8);
+    planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(3));
+    for (auto& row : u) {
+      for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
+    }
+    planners::SeparationMultipliers multipliers;
+    multipliers.rho = 0.3;
+    multipliers.margin = 0.2;
+    problem.UpdateMultipliers(u, multipliers);  // some pairs carry a gamma, others only rho
+    REQUIRE_FALSE(multipliers.gamma.empty());
+    planners::ControlPlan grad;
+    const planners::ProblemValue value = problem.Evaluate(u, multipliers, &grad);
+    REQUIRE(value.coverage == 0.0);
+    REQUIRE(value.penalty > 0.0);
+    const double h = 1e-6;
+    for (int k = 0; k < steps; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 2; ++c) {
+          planners::ControlPlan plus = u, minus = u;
+          plus[k][i][c] += h;
+          minus[k][i][c] -= h;
+          const double numeric = (problem.Evaluate(plus, multipliers).merit -
+                                  problem.Evaluate(minus, multipliers).merit) /
+                                 (2 * h);
+          INFO("k " << k << " i " << i << " c " << c << " nx " << dynamics.StateDim());
+          CHECK(grad[k][i][c] == Approx(numeric).margin(1e-8).epsilon(1e-5));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("separation counts the times inside a control interval", "[control]") {
+  // Two sensors 12 m apart crossing paths head-on within one control interval: at its ends they
+  // are apart, in the middle they meet.
+  sim::Scenario scenario = CrowdedScenario(sim::VehicleDynamics::SingleIntegrator(12.0));
+  scenario.sensors.resize(2);
+  scenario.sensors[0].initial_position = Eigen::Vector2d(30, 30);
+  scenario.sensors[1].initial_position = Eigen::Vector2d(42, 30);
+  const planners::PlanningContext context(scenario);
+  const int steps = 4;  // 1 s per control
+  planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(2, Eigen::Vector2d::Zero()));
+  u[0][0] = {1.0, 0.0};  // 12 m right
+  u[0][1] = {-1.0, 0.0};
+  const auto violation = [&](int substeps) {
+    const planners::ControlProblem problem(
+        scenario, Starts(scenario), context.UniformTimeCoverage(steps), 0, steps, 0.0, substeps);
+    return problem.MaxViolation(u);
+  };
+  CHECK(violation(1) == 0.0);                         // the ends: 12 m apart
+  CHECK(violation(2) == Approx(100.0).margin(1e-9));  // the midpoint: both at x = 36
+}
+
+TEST_CASE("the box quasi-Newton solver meets the optimality conditions of a convex problem",
+          "[control]") {
+  // f = 1/2 x^T Q x - b^T x with Q = L^T L, L the lower-triangular matrix of ones: the
+  // cumulative-sum structure of a control problem, condition number ~ n^2. Unique minimiser,
+  // certified by a zero projected gradient x - clamp(x - grad f).
+  const int n = 60;
+  Eigen::MatrixXd lower = Eigen::MatrixXd::Zero(n, n);
+  for (int r = 0; r < n; ++r) lower.row(r).head(r + 1).setOnes();
+  const Eigen::MatrixXd q = lower.transpose() * lower / n;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 3.0);
+  Eigen::VectorXd b(n);
+  for (int j = 0; j < n; ++j) b[j] = normal(rng);
+  const planners::BoxObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    if (g) *g = q * x - b;
+    return 0.5 * x.dot(q * x) - b.dot(x);
+  };
+  planners::BoxQuasiNewtonSettings settings;
+  settings.max_iterations = 2000;
+  settings.tolerance_f = 1e-15;
+  settings.tolerance_step = 1e-12;
+  const planners::BoxQuasiNewtonResult r =
+      planners::MinimiseOnBox(f, Eigen::VectorXd::Zero(n), -1.0, 1.0, settings);
+  Eigen::VectorXd g;
+  f(r.x, &g);
+  const Eigen::VectorXd projected = r.x - (r.x - g).cwiseMax(-1.0).cwiseMin(1.0);
+  INFO("iterations " << r.iterations << ", projected gradient " << projected.cwiseAbs().maxCoeff());
+  CHECK(projected.cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(r.x.cwiseAbs().maxCoeff() <= 1.0);
+  // Some bounds are active, so this is not the unconstrained solution.
+  const Eigen::VectorXd free_solution = q.ldlt().solve(b);
+  CHECK(free_solution.cwiseAbs().maxCoeff() > 1.0);
+  for (std::size_t j = 1; j < r.history.size(); ++j) CHECK(r.history[j] <= r.history[j - 1]);
+}

@@ -14,3 +14,9 @@ add_executable(bench_coverage bench_coverage.cpp)
 target_link_libraries(bench_coverage PRIVATE trackcover::sim benchmark::benchmark
                                              trackcover_warnings)
 target_compile_definitions(bench_coverage PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# VIM against the direct method, n x K table (README, "VIM and the direct method").
+add_executable(bench_planners bench_planners.cpp)
+target_link_libraries(bench_planners PRIVATE trackcover::planners trackcover::sim
+                                             benchmark::benchmark trackcover_warnings)
+target_compile_definitions(bench_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+

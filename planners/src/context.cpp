@@ -1,6 +1,7 @@
 #include "trackcover/planners/context.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace trackcover::planners {
 
@@ -33,8 +34,33 @@ const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
   return *slot;
 }
 
+std::shared_ptr<const void> PlanningContext::SharedTable(
+    const std::string& key, const std::function<std::shared_ptr<const void>()>& build) const {
+  std::shared_ptr<SharedSlot> slot;
+  {
+    std::lock_guard lock(shared_mutex_);
+    std::shared_ptr<SharedSlot>& entry = shared_[key];
+    if (!entry) entry = std::make_shared<SharedSlot>();
+    slot = entry;
+  }
+  // Other keys build concurrently; callers of this key wait for the one build.
+  std::call_once(slot->once, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    slot->table = build();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::lock_guard lock(shared_mutex_);
+    shared_seconds_ += seconds;
+  });
+  return slot->table;
+}
+
 double PlanningContext::PrecomputeSeconds() const {
   double seconds = 0.0;
+  {
+    std::lock_guard lock(shared_mutex_);
+    seconds += shared_seconds_;
+  }
   {
     std::lock_guard lock(fast_mutex_);
     for (const auto& [steps, fast] : fast_by_steps_) seconds += fast->PrecomputeSeconds();

@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <tuple>
 
@@ -323,13 +324,19 @@ DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initi
     for (const Eigen::Vector2d& g : row) grad_max = std::max(grad_max, g.cwiseAbs().maxCoeff());
   }
   const double objective_scale = grad_max > 0.0 ? std::clamp(1.0 / grad_max, 1.0, 1e8) : 1.0;
+  const auto start = std::chrono::steady_clock::now();
   for (int round = 0; round < settings.max_constraint_rounds; ++round) {
+    const double remaining =
+        settings.max_seconds -
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (remaining <= 0.0) break;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", 0);
     app->Options()->SetStringValue("sb", "yes");
     app->Options()->SetStringValue("hessian_approximation", "limited-memory");
     app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
     app->Options()->SetNumericValue("tol", settings.tolerance);
+    app->Options()->SetNumericValue("max_cpu_time", remaining);
     app->Options()->SetStringValue("mu_strategy", "adaptive");
     app->Options()->SetNumericValue("obj_scaling_factor", objective_scale);
     if (app->Initialize() != Ipopt::Solve_Succeeded) break;

@@ -14,6 +14,7 @@ struct DirectSettings {
   int max_iterations = 500;
   double tolerance = 1e-6;
   int max_constraint_rounds = 6;  // constraint generation for the separation pairs
+  double max_seconds = 1e6;       // budget over all rounds (Ipopt's max_cpu_time for each)
 };
 
 struct DirectResult {

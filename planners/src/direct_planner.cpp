@@ -26,11 +26,20 @@ PlannerEntry DirectPlannerEntry() {
                           1.0,
                           {},
                           "Ipopt's convergence tolerance (tol)"});
+  entry.params.push_back(
+      {"max_seconds",
+       ParamType::kDouble,
+       "1e6",
+       1e-3,
+       1e9,
+       {},
+       "time budget over all constraint-generation rounds (Ipopt's max_cpu_time: the rest of it)"});
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     DirectSettings settings;
     settings.max_iterations = values.Int("max_iterations");
     settings.tolerance = values.Double("tolerance");
+    settings.max_seconds = values.Double("max_seconds");
     return std::make_unique<OptimalControlPlanner>(
         "direct", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           DirectResult r = SolveDirect(problem, initial, settings);

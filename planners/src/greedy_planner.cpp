@@ -1,5 +1,7 @@
 #include "greedy_planner.hpp"
 
+#include <sstream>
+
 #include "assignment.hpp"
 #include "site_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
@@ -15,7 +17,16 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
   std::vector<Eigen::Vector2d> starts;
   for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
   if (!precomputation_) {
-    precomputation_.emplace(context_.WorldStepCoverage(), context_.scenario(), options_);
+    // The key names every option the tables depend on, exactly (threads only sets how they
+    // are built).
+    std::ostringstream key;
+    key << std::hexfloat << "greedy:" << static_cast<int>(options_.value) << ':'
+        << options_.grid_spacing << ':' << options_.comm_range << ':' << options_.refine_tolerance
+        << ':' << options_.control_weight;
+    precomputation_ = context_.Shared<GreedyPrecomputation>(key.str(), [&] {
+      return std::make_shared<const GreedyPrecomputation>(context_.WorldStepCoverage(),
+                                                          context_.scenario(), options_);
+    });
   }
   placement_ = precomputation_->Place(scenario, starts);
 

@@ -3,7 +3,7 @@
 // time by greedy_placement.hpp, then reached from the initial positions under the dynamics by
 // the same saturated LQR as grid and random (site_tracking.hpp).
 #include <Eigen/Core>
-#include <optional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,8 +17,9 @@ namespace trackcover::planners {
 
 class GreedyPlanner : public sim::Planner {
  public:
-  // The first Setup precomputes the candidates' coverage from the context (which outlives the
-  // planner); later Setups, e.g. other initial conditions, only place.
+  // The candidates' coverage is precomputed once per context (which outlives the planner) and
+  // shared by every greedy planner of it, e.g. other initial conditions and vim's initial guess;
+  // each Setup only places.
   GreedyPlanner(const PlanningContext& context, GreedyOptions options);
   std::string Name() const override { return "greedy"; }
   void Setup(const sim::Scenario& scenario,
@@ -33,7 +34,7 @@ class GreedyPlanner : public sim::Planner {
  private:
   const PlanningContext& context_;
   GreedyOptions options_;
-  std::optional<GreedyPrecomputation> precomputation_;
+  std::shared_ptr<const GreedyPrecomputation> precomputation_;
   GreedyPlacement placement_;
   std::vector<SiteTracker> trackers_;
   std::vector<Eigen::Vector2d> assigned_sites_;        // per vehicle

@@ -135,7 +135,8 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
 
 }  // namespace
 
-VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
+                     const VimSettings& settings) {
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
@@ -170,6 +171,43 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   result.controls = std::move(u);
   result.value = value;
   return result;
+}
+
+VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+  const double start_coverage = problem.Evaluate(initial, SeparationMultipliers{}).coverage;
+  VimResult result = RunVimOnce(problem, initial, settings);
+  const bool separated = result.value.max_violation <= settings.max_violation;
+  if (settings.restart_rho <= 0.0 || (separated && result.value.coverage >= start_coverage)) {
+    return result;
+  }
+  // Coverage first stacked the sensors where parting them costs more than it won (many sensors
+  // for the belief's mass): start again with the sensors kept apart from the first iteration.
+  VimSettings apart = settings;
+  apart.initial_rho = settings.restart_rho;
+  VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
+  const bool restarted_separated = restarted.value.max_violation <= settings.max_violation;
+  const bool take_restart =
+      restarted_separated > separated ||
+      (restarted_separated == separated && restarted.value.coverage > result.value.coverage);
+  // The account covers both runs: histories one after the other, iterations summed.
+  VimResult combined = take_restart ? restarted : result;
+  combined.iterations = result.iterations + restarted.iterations;
+  combined.rounds = result.rounds + restarted.rounds;
+  combined.evaluations = result.evaluations + restarted.evaluations;
+  const auto joined = [](std::vector<double> first, const std::vector<double>& second) {
+    first.insert(first.end(), second.begin(), second.end());
+    return first;
+  };
+  combined.merit_history = joined(result.merit_history, restarted.merit_history);
+  combined.coverage_history = joined(result.coverage_history, restarted.coverage_history);
+  combined.violation_history = joined(result.violation_history, restarted.violation_history);
+  combined.control_change_history =
+      joined(result.control_change_history, restarted.control_change_history);
+  combined.round_starts = result.round_starts;
+  for (const int start : restarted.round_starts) {
+    combined.round_starts.push_back(start + static_cast<int>(result.merit_history.size()));
+  }
+  return combined;
 }
 
 }  // namespace trackcover::planners

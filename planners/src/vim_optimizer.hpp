@@ -34,6 +34,11 @@ struct VimSettings {
   // the way to the belief's mass); the weight grows 10x per round that does not cut the
   // violation by 4x. 1/m^2 per step against P_d gradients of ~1e-3 per m.
   double initial_rho = 1e-5;
+  // When that run ends below its start (J on the planner grid) or still violates separation,
+  // RunVim starts again from the same guess at this weight, sensors apart from the first
+  // iteration, and keeps the better run (0: never). Many sensors for the belief's mass stack
+  // under coverage first and lose more parting than they won (paper_fig5, n = 50).
+  double restart_rho = 1e-3;
   double margin = 0.01;  // m kept beyond r_i + r_l, so a finite weight reaches c_il <= 0
 };
 
@@ -52,6 +57,10 @@ struct VimResult {
   std::vector<int> round_starts;               // index where each round begins
 };
 
+// One augmented-Lagrangian run from `initial` at settings.initial_rho.
+VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
+                     const VimSettings& settings);
+// RunVimOnce, and the restart described at VimSettings::restart_rho.
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings);
 
 }  // namespace trackcover::planners

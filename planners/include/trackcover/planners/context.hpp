@@ -3,9 +3,11 @@
 // (the coverage model and the time marginals at the world's steps), built once on first use.
 // Const and thread-safe, so Monte-Carlo workers share one context.
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/scenario.hpp"
@@ -24,7 +26,17 @@ class PlanningContext {
   // f_X at T0 + k (Tf - T0) / steps for k = 1 .. steps (index k - 1): planners' own time grids,
   // built once per distinct `steps` and shared.
   const sim::FastCoverage& UniformTimeCoverage(int steps) const;
-  // Time spent building the two above so far (0 if never asked for).
+  // A planner's own per-scenario table (greedy's candidate columns, say), built by `build` on
+  // the first call with `key` and shared by every planner and thread of this context after
+  // that; the key must name everything the table depends on. Its build time counts as
+  // precomputation.
+  template <typename T>
+  std::shared_ptr<const T> Shared(const std::string& key,
+                                  const std::function<std::shared_ptr<const T>()>& build) const {
+    return std::static_pointer_cast<const T>(
+        SharedTable(key, [&]() -> std::shared_ptr<const void> { return build(); }));
+  }
+  // Time spent building everything above so far (0 if never asked for).
   double PrecomputeSeconds() const;
   int threads() const { return threads_; }
 
@@ -36,6 +48,15 @@ class PlanningContext {
   mutable std::atomic<bool> coverage_built_{false};
   mutable std::mutex fast_mutex_;
   mutable std::map<int, std::unique_ptr<sim::FastCoverage>> fast_by_steps_;
+  struct SharedSlot {
+    std::once_flag once;
+    std::shared_ptr<const void> table;
+  };
+  std::shared_ptr<const void> SharedTable(
+      const std::string& key, const std::function<std::shared_ptr<const void>()>& build) const;
+  mutable std::mutex shared_mutex_;  // guards the map and the seconds, never held while building
+  mutable std::map<std::string, std::shared_ptr<SharedSlot>> shared_;
+  mutable double shared_seconds_ = 0.0;
 };
 
 }  // namespace trackcover::planners

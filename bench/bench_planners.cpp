@@ -1,0 +1,79 @@
+// VIM against the direct method (Ipopt) on the paper_fig5 model: n sensors, K control intervals
+// over the 50 s horizon (the world keeps its 500 steps), seed 1's uniform starts, both from the
+// same greedy initial guess. Time is the planner's own (Setup), the shared belief
+// precomputation apart. Counters: J of the flown plan, iterations, the imposed separation's
+// largest violation (m^2). Run: build/bin/bench_planners (README, "VIM and the direct method").
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "trackcover/planners/evaluation.hpp"
+#include "trackcover/planners/montecarlo.hpp"
+#include "trackcover/planners/params.hpp"
+#include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/scenario_loader.hpp"
+
+using namespace trackcover;
+
+namespace {
+
+sim::Scenario PaperScenario(int n) {
+  sim::Scenario s =
+      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  const sim::SensorSpec sensor = s.sensors.front();
+  s.sensors.clear();
+  for (int i = 0; i < n; ++i) s.sensors.push_back(sensor);
+  return s;
+}
+
+void RunPlanner(benchmark::State& state, const std::string& name) {
+  const int n = static_cast<int>(state.range(0));
+  const int steps = static_cast<int>(state.range(1));
+  const sim::Scenario base = PaperScenario(n);
+  const planners::PlanningContext context(base);
+  context.UniformTimeCoverage(steps);  // precomputation outside the timing
+  context.WorldStepCoverage();
+  sim::Scenario condition = planners::ConditionScenario(base, name, 1);
+  condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
+  // Ipopt gets 2 minutes in all; stopped, its J is that of its last iterate.
+  if (name == "direct") condition.planner.params.push_back({"max_seconds", "120", {"bench", 0, 0}});
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::PlannerEntry& entry = *registry.Find(name);
+  for (auto _ : state) {
+    auto planner =
+        entry.make(context, planners::ValidateParams(name, entry.params, condition.planner.params));
+    const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
+    state.SetIterationTime(flown.report.plan_seconds);
+    state.counters["J"] = flown.objective;
+    state.counters["iterations"] = flown.report.iterations;
+    state.counters["violation_m2"] = flown.report.max_constraint_violation;
+    state.counters["converged"] = flown.report.converged ? 1 : 0;
+  }
+}
+
+void BM_Vim(benchmark::State& state) {
+  RunPlanner(state, "vim");
+}
+void BM_Direct(benchmark::State& state) {
+  RunPlanner(state, "direct");
+}
+
+void Table(benchmark::internal::Benchmark* b) {
+  for (int n : {5, 9, 20, 50}) {
+    for (int steps : {100, 250, 500}) b->Args({n, steps});
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Vim)->Apply(Table)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_Direct)->Apply(Table)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+// Scale: VIM alone.
+BENCHMARK(BM_Vim)
+    ->Args({200, 100})
+    ->Args({1000, 100})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+BENCHMARK_MAIN();

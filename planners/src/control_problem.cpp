@@ -179,11 +179,22 @@ template <typename F>
 void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack,
                                   std::vector<int>& order, F&& f) const {
   // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
-  order.resize(n_);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
+  // The order of the previous row is nearly right for the next (vehicles move little per
+  // step), so insertion sort is about linear; the order is a strict total one, so the result
+  // does not depend on where it started.
+  if (static_cast<int>(order.size()) != n_) {
+    order.resize(n_);
+    std::iota(order.begin(), order.end(), 0);
+  }
+  const auto before = [&](int a, int b) {
     return row[a].x() < row[b].x() || (row[a].x() == row[b].x() && a < b);
-  });
+  };
+  for (int a = 1; a < n_; ++a) {
+    const int moving = order[a];
+    int b = a;
+    for (; b > 0 && before(moving, order[b - 1]); --b) order[b] = order[b - 1];
+    order[b] = moving;
+  }
   const double reach_max = 2.0 * max_radius_ + slack;
   for (int a = 0; a < n_; ++a) {
     for (int b = a + 1; b < n_; ++b) {
@@ -214,7 +225,7 @@ double ControlProblem::MaxViolation(const ControlPlan& u) const {
 
 ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMultipliers& mult,
                                       ControlPlan* grad, ControlPlan* costate_b) const {
-  std::vector<Eigen::Vector2d> fine;
+  std::vector<Eigen::Vector2d>& fine = scratch_positions_;
   FlatRollout(u, fine);
   auto at = [&](int m, int i) -> const Eigen::Vector2d& { return fine[m * n_ + i]; };
   const int h = substeps_;
@@ -224,8 +235,9 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   ProblemValue value;
   // dPhi/ds_i at every separation time (row m = k h + j); the coverage terms sit on the rows
   // j = h - 1, the interval ends t_{k+1}.
-  std::vector<Eigen::Vector2d> g;
-  if (want_grad) g.assign(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
+  std::vector<Eigen::Vector2d>& g = scratch_gradient_;
+  g.clear();
+  if (want_grad) g.resize(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
   // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin of
   // touching, plus every pair that still carries a multiplier. Weighted like a coverage term.
   auto add_pair = [&](int m, int i, int l, double gamma) {

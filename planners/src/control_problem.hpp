@@ -45,6 +45,7 @@ struct ProblemValue {
   double max_violation = 0.0;  // max c_il over the separation times (clipped at 0), m^2
 };
 
+// Evaluate reuses buffers of the object: use one problem from one thread at a time.
 class ControlProblem {
  public:
   // coverage holds f_X at the planner times: index first_step + k - 1 is t_k of this problem.
@@ -109,6 +110,10 @@ class ControlProblem {
   // Required distance per row while a pair that starts too close parts; key i * n + l.
   std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
   const sim::FastCoverage& coverage_;
+  // Evaluate's buffers, kept between calls: they exceed glibc's mmap threshold, so fresh ones
+  // cost a map, page faults and zeroing every call. So one problem serves one thread at a time.
+  mutable std::vector<Eigen::Vector2d> scratch_positions_;
+  mutable std::vector<Eigen::Vector2d> scratch_gradient_;
 };
 
 }  // namespace trackcover::planners

@@ -1,7 +1,7 @@
-// `trackcover figure FILE`: the paper's still figures for one mission, as PNG:
+// `trackcover figure FILE`: the paper's still figures for one mission, as PNG and as data:
 // trajectories.png (Fig. 4/5: trajectories, FoVs and the target pdf at t = 1/4, 1/2, 3/4 and
-// all of the horizon, side by side) and controls.png (Fig. 6: one sensor's u_x, u_y with the
-// +-1 bounds).
+// all of the horizon, side by side) with trajectories.csv and panels.csv, and controls.png
+// (Fig. 6: one sensor's u_x, u_y with the +-1 bounds) with controls.csv.
 #include <cstdio>
 
 #include "cli_common.hpp"
@@ -16,6 +16,7 @@
 #include "trackcover/render/offscreen_renderer.hpp"
 #include "trackcover/render/png_writer.hpp"
 #include "trackcover/sim/mission.hpp"
+#include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::tools {
 
@@ -79,8 +80,11 @@ void AddFigureCommand(CLI::App& app) {
     // the sensor of controls.png ringed.
     const Heatmap heatmap(context.Coverage());
     std::vector<render::FrameState> panels;
+    std::string instants = "panel,step,time\n";
     for (double q : {0.25, 0.5, 0.75, 1.0}) {
       const int k = render::StepAtFraction(scenario.t0, scenario.tf, scenario.time_step, q);
+      instants += std::to_string(panels.size() + 1) + "," + std::to_string(k) + "," +
+                  sim::FormatNumber(record.times.at(k)) + "\n";
       render::FrameExtras extras;
       extras.density = heatmap.At(record.times.at(k));
       panels.push_back(render::MakeFrameState(scenario, record, k, std::move(extras)));
@@ -92,7 +96,21 @@ void AddFigureCommand(CLI::App& app) {
                                                            scenario.region);
     const std::string who = scenario.name + "  \xc2\xb7  planner " + record.planner +
                             "  \xc2\xb7  seed " + std::to_string(scenario.seed);
+    // The figures as data: every vehicle's trajectory (panel p shows steps 0..step_p), the
+    // panels' instants and every vehicle's controls (controls.png shows --sensor's).
+    std::vector<std::vector<Eigen::Vector2d>> positions;
+    for (const auto& row : record.vehicle_states) {
+      positions.emplace_back();
+      for (const Eigen::VectorXd& state : row) positions.back().push_back(state.head<2>());
+    }
+    const std::string trajectories_csv =
+        sim::PerStepTableCsv("step,time,vehicle,x,y", record.times, positions);
+    const std::string controls_csv =
+        sim::PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
     PrepareOutputDirectory(out, options->force);
+    sim::WriteFileAtomically(out / "trajectories.csv", trajectories_csv);
+    sim::WriteFileAtomically(out / "panels.csv", instants);
+    sim::WriteFileAtomically(out / "controls.csv", controls_csv);
     {
       render::OffscreenRenderer renderer(width, height);
       const render::Scene scene = render::BuildTrajectoriesFigure(
@@ -108,7 +126,7 @@ void AddFigureCommand(CLI::App& app) {
           who + ":  control histories of sensor " + std::to_string(options->sensor), w, h);
       render::WritePng(out / "controls.png", renderer.Render(scene), render::PngOptions::Small());
     }
-    std::printf("%s: trajectories.png (%dx%d), controls.png (sensor %d) -> %s\n",
+    std::printf("%s: trajectories.png (%dx%d), controls.png (sensor %d) and their data -> %s\n",
                 record.planner.c_str(), width, height, options->sensor, out.c_str());
   });
 }

@@ -20,3 +20,11 @@ target_link_libraries(bench_planners PRIVATE trackcover::planners trackcover::si
                                              benchmark::benchmark trackcover_warnings)
 target_compile_definitions(bench_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One VIM iteration's evaluation against K: O(n K) (docs/vim.md). White-box: planners/src.
+add_executable(bench_control_problem bench_control_problem.cpp)
+target_link_libraries(bench_control_problem PRIVATE trackcover::planners trackcover::sim
+                                                    benchmark::benchmark trackcover_warnings)
+target_include_directories(bench_control_problem PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_compile_definitions(bench_control_problem PRIVATE
+                           TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+

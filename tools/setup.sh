@@ -30,12 +30,11 @@ cmake --build build -j "$jobs"
 
 case "$mode" in
   main)
-    # The paper reproduction (Section V, Fig. 7-8): the paper's five planners from 20 random
-    # initial conditions, 2000 sampled tracks each, in a few minutes on 2 cores. The paper's
-    # N = 100 is the same command with --initial-conditions 100 (README, Reproduction).
+    # The paper reproduction (Section V, Fig. 7-8): the paper's five planners from the paper's
+    # N = 100 random initial conditions, 1000 sampled tracks each, in a few minutes on 2 cores.
     echo "== main job: Monte-Carlo evaluation of the paper's planners (Section V)"
     build/bin/trackcover montecarlo scenarios/paper_fig5.yaml \
-      --planners vim,potential,greedy,grid,random --initial-conditions 20 --targets 2000 \
+      --planners vim,potential,greedy,grid,random --initial-conditions 100 --targets 1000 \
       --out out/paper_fig5/montecarlo --force
     echo "== main job: video of the VIM mission"
     build/bin/trackcover run scenarios/paper_fig5.yaml --planner vim --out out/paper_fig5/vim_mission \

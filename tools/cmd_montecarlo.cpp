@@ -222,16 +222,32 @@ void WriteOutputs(const Options& options, const fs::path& out, const sim::Scenar
   }
   const std::vector<planners::PlannerSummary> summaries =
       planners::Summarise(header.spec, header.num_steps, outcomes);
-  sim::WriteFileAtomically(out / "pd_vs_time.csv", PdVsTimeCsv(scenario, summaries));
-  sim::WriteFileAtomically(out / "per_condition.csv", PerConditionCsv(header.spec, outcomes));
-  sim::WriteFileAtomically(out / "report.md", ReportMarkdown(scenario, header, summaries,
-                                                             CanonicalCommand(options, header)));
-  if (!options.no_plots) WriteMonteCarloPlots(out, scenario, header, summaries, outcomes.front());
+  // Every text is built before any file is written, so a non-finite value writes nothing;
+  // summary.json is built once here for that check and again, with the final timing, last.
+  const auto summary_json = [&] {
+    return sim::BuildOutput(out / "summary.json", [&] {
+      return SummaryJson(scenario, header, summaries, outcomes, timing);
+    });
+  };
+  const std::string pd =
+      sim::BuildOutput(out / "pd_vs_time.csv", [&] { return PdVsTimeCsv(scenario, summaries); });
+  const std::string per_condition = sim::BuildOutput(
+      out / "per_condition.csv", [&] { return PerConditionCsv(header.spec, outcomes); });
+  const std::string report = sim::BuildOutput(out / "report.md", [&] {
+    return ReportMarkdown(scenario, header, summaries, CanonicalCommand(options, header));
+  });
+  summary_json();
+  const MonteCarloPlots plots =
+      options.no_plots ? MonteCarloPlots{}
+                       : BuildMonteCarloPlots(out, scenario, header, summaries, outcomes.front());
+  sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
+  sim::WriteFileAtomically(out / "per_condition.csv", per_condition);
+  sim::WriteFileAtomically(out / "report.md", report);
+  if (!options.no_plots) WriteMonteCarloPlots(out, plots);
   timing.output_seconds += SecondsSince(output_start);
   timing.wall_seconds = SecondsSince(run_start);
   // Last, so a complete summary.json means a complete run.
-  sim::WriteFileAtomically(out / "summary.json",
-                           SummaryJson(scenario, header, summaries, outcomes, timing));
+  sim::WriteFileAtomically(out / "summary.json", summary_json());
 
   const PhaseSeconds phases = SumPhases(outcomes);
   const double busy =

@@ -16,8 +16,9 @@ namespace {
 std::string PdCsv(const planners::FlownPlan& flown) {
   std::string out = "step,time,pd_sum\n";
   for (std::size_t k = 0; k < flown.pd_sum.size(); ++k) {
-    out += std::to_string(k + 1) + "," + sim::FormatNumber(flown.times[k + 1]) + "," +
-           sim::FormatNumber(flown.pd_sum[k]) + "\n";
+    const std::string step = std::to_string(k + 1);
+    out += step + "," + sim::FormatNumber(flown.times[k + 1], "column 'time' (step " + step + ")") +
+           "," + sim::FormatNumber(flown.pd_sum[k], "column 'pd_sum' (step " + step + ")") + "\n";
   }
   return out;
 }
@@ -64,29 +65,34 @@ void AddPlanCommand(CLI::App& app) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    sim::JsonObject json;
-    json.Add("scenario", scenario.name)
-        .Add("planner", scenario.planner.name)
-        .Add("seed", static_cast<unsigned long long>(scenario.seed))
-        .Add("n", scenario.NumSensors())
-        .Add("K", scenario.NumSteps())
-        .Add("objective", flown.objective)
-        .Add("iterations", flown.report.iterations)
-        .Add("converged", flown.report.converged)
-        .Add("max_constraint_violation", flown.report.max_constraint_violation)
-        .Add("flown_max_separation_violation", flown.max_separation_violation)
-        .Add("contact_events", flown.contact_events)
-        .Add("objective_history", flown.report.objective_history)
-        .Add("wall_seconds",
-             flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
-        .Add("precompute_seconds", context.PrecomputeSeconds())
-        .Add("total_seconds", wall);
-    const std::string positions =
-        sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);
-    const std::string controls =
-        sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
-    const std::string pd = PdCsv(flown);
-    const std::string plan_json = json.Text();
+    // Every file is built before any is written, so a non-finite value writes nothing.
+    const std::string plan_json = sim::BuildOutput(out / "plan.json", [&] {
+      sim::JsonObject json;
+      json.Add("scenario", scenario.name)
+          .Add("planner", scenario.planner.name)
+          .Add("seed", static_cast<unsigned long long>(scenario.seed))
+          .Add("n", scenario.NumSensors())
+          .Add("K", scenario.NumSteps())
+          .Add("objective", flown.objective)
+          .Add("iterations", flown.report.iterations)
+          .Add("converged", flown.report.converged)
+          .Add("max_constraint_violation", flown.report.max_constraint_violation)
+          .Add("flown_max_separation_violation", flown.max_separation_violation)
+          .Add("contact_events", flown.contact_events)
+          .Add("objective_history", flown.report.objective_history)
+          .Add("wall_seconds",
+               flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
+          .Add("precompute_seconds", context.PrecomputeSeconds())
+          .Add("total_seconds", wall);
+      return json.Text();
+    });
+    const std::string positions = sim::BuildOutput(out / "trajectories.csv", [&] {
+      return sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);
+    });
+    const std::string controls = sim::BuildOutput(out / "controls.csv", [&] {
+      return sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
+    });
+    const std::string pd = sim::BuildOutput(out / "pd_vs_time.csv", [&] { return PdCsv(flown); });
     PrepareOutputDirectory(out, options->force);
     sim::WriteFileAtomically(out / "trajectories.csv", positions);
     sim::WriteFileAtomically(out / "controls.csv", controls);

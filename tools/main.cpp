@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "trackcover/render/video_encoder.hpp"
+#include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const trackcover::tools::UsageError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const trackcover::sim::OutputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());  // a full disk or a NaN: named, not a bug
+    return 1;
   } catch (const trackcover::render::VideoError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());  // ffmpeg's own words, not an internal bug
     return 1;

@@ -52,9 +52,10 @@ std::string PdVsTimeCsv(const sim::Scenario& scenario,
     for (const NamedBand& named : kBands) {
       const Band& band = s.*named.band;
       for (std::size_t k = 0; k < band.mean.size(); ++k) {
-        out += s.planner + "," + FormatNumber(scenario.TimeAt(static_cast<int>(k) + 1)) + "," +
-               named.metric + "," + FormatNumber(band.mean[k]) + "," + FormatNumber(band.sd[k]) +
-               "\n";
+        out += s.planner + "," +
+               FormatNumber(scenario.TimeAt(static_cast<int>(k) + 1), "column 't'") + "," +
+               named.metric + "," + FormatNumber(band.mean[k], "column 'mean'") + "," +
+               FormatNumber(band.sd[k], "column 'sd'") + "\n";
       }
     }
   }
@@ -80,10 +81,12 @@ std::string PerConditionCsv(const planners::MonteCarloSpec& spec,
       const double final_detection =
           o.counts.detected.empty() ? 0.0 : static_cast<double>(o.counts.detected.back()) / m;
       out += o.planner + "," + std::to_string(c.condition) + "," + std::to_string(c.seed) + "," +
-             FormatNumber(o.objective) + "," + FormatNumber(inside / steps) + "," +
-             FormatNumber(final_detection) + "," + FormatNumber(excess / steps) + "," +
-             FormatNumber(o.max_separation_violation) + "," + std::to_string(o.contact_events) +
-             "\n";
+             FormatNumber(o.objective, "column 'objective'") + "," +
+             FormatNumber(inside / steps, "column 'instant_mean'") + "," +
+             FormatNumber(final_detection, "column 'track_detection_final'") + "," +
+             FormatNumber(excess / steps, "column 'overcount_mean'") + "," +
+             FormatNumber(o.max_separation_violation, "column 'max_separation_violation'") + "," +
+             std::to_string(o.contact_events) + "\n";
     }
   }
   return out;

@@ -79,10 +79,18 @@ void RunGnuplot(const fs::path& plots, const std::string& script, const fs::path
   const int status = ::pclose(pipe);
   const fs::path rendered = plots / part;
   if (status != 0 || !fs::exists(rendered) || fs::file_size(rendered) == 0) {
-    fs::remove(rendered);
-    throw std::runtime_error("gnuplot failed on " + (plots / script).string() + ": " + output);
+    std::error_code ignored;
+    fs::remove(rendered, ignored);
+    throw sim::OutputError("gnuplot failed on " + (plots / script).string() + ": " + output);
   }
-  fs::rename(rendered, png);
+  std::error_code ec;
+  fs::rename(rendered, png, ec);
+  if (ec) {
+    const std::string reason = ec.message();
+    fs::remove(rendered, ec);
+    throw sim::OutputError("cannot rename " + rendered.string() + " to " + png.string() + ": " +
+                           reason);
+  }
 }
 
 }  // namespace
@@ -102,35 +110,37 @@ void CheckGnuplotAvailable() {
       "(apt-get install gnuplot-nox) or pass --no-plots");
 }
 
-void WriteMonteCarloPlots(const fs::path& dir, const sim::Scenario& scenario,
-                          const planners::JournalHeader& header,
-                          const std::vector<planners::PlannerSummary>& summaries,
-                          const planners::ConditionOutcome& example) {
+MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& scenario,
+                                     const planners::JournalHeader& header,
+                                     const std::vector<planners::PlannerSummary>& summaries,
+                                     const planners::ConditionOutcome& example) {
   const fs::path plots = dir / "plots";
-  fs::create_directories(plots);
+  MonteCarloPlots out;
   const std::vector<std::string>& planners = header.spec.planners;
   const int steps = header.num_steps;
   const std::string xrange =
       "set xrange [" + FormatNumber(scenario.t0) + ":" + FormatNumber(scenario.tf) + "]\n";
 
   // fig8.csv: t, then per planner: metric 1 mean, sd, metric 3 mean, sd.
-  std::string data = "# t";
-  for (const std::string& p : planners) {
-    data += "," + p + "_analytic_mean," + p + "_analytic_sd," + p + "_detection_mean," + p +
-            "_detection_sd";
-  }
-  data += "\n";
-  for (int k = 0; k < steps; ++k) {
-    data += FormatNumber(scenario.TimeAt(k + 1));
-    for (const planners::PlannerSummary& s : summaries) {
-      AppendCells(data, {s.analytic.mean[k], s.analytic.sd[k], s.track_detection.mean[k],
-                         s.track_detection.sd[k]});
+  out.fig8_csv = sim::BuildOutput(plots / "fig8.csv", [&] {
+    std::string data = "# t";
+    for (const std::string& p : planners) {
+      data += "," + p + "_analytic_mean," + p + "_analytic_sd," + p + "_detection_mean," + p +
+              "_detection_sd";
     }
     data += "\n";
-  }
-  sim::WriteFileAtomically(plots / "fig8.csv", data);
+    for (int k = 0; k < steps; ++k) {
+      data += FormatNumber(scenario.TimeAt(k + 1));
+      for (const planners::PlannerSummary& s : summaries) {
+        AppendCells(data, {s.analytic.mean[k], s.analytic.sd[k], s.track_detection.mean[k],
+                           s.track_detection.sd[k]});
+      }
+      data += "\n";
+    }
+    return data;
+  });
   const std::string n_text = std::to_string(header.conditions.size());
-  std::string fig8 =
+  out.fig8_gp =
       "# Fig. 8 of Wei & Ferrari (2015), written by trackcover montecarlo from fig8.csv.\n"
       "# Run here with `gnuplot fig8.gp` to redraw ../fig8.png.\n" +
       Preamble("fig8.png", 1400, 560) + WordLists(planners) + xrange +
@@ -157,25 +167,26 @@ void WriteMonteCarloPlots(const fs::path& dir, const sim::Scenario& scenario,
       "     for [i=1:n] 'fig8.csv' using 1:(column(4*i)) with lines lw 2 lc rgb "
       "word(colors,i) title word(names,i)\n"
       "unset multiplot\n";
-  sim::WriteFileAtomically(plots / "fig8.gp", fig8);
 
   // fig7.csv: t, then per planner: metric 1, metric 2, metric 3 of the one condition.
   const double m = static_cast<double>(header.spec.num_targets);
-  data = "# t";
-  for (const std::string& p : planners) {
-    data += "," + p + "_analytic," + p + "_instant," + p + "_detection";
-  }
-  data += "\n";
-  for (int k = 0; k < steps; ++k) {
-    data += FormatNumber(scenario.TimeAt(k + 1));
-    for (const planners::PlannerOutcome& o : example.planners) {
-      AppendCells(data, {o.pd_sum[k], static_cast<double>(o.counts.inside[k]) / m,
-                         static_cast<double>(o.counts.detected[k]) / m});
+  out.fig7_csv = sim::BuildOutput(plots / "fig7.csv", [&] {
+    std::string data = "# t";
+    for (const std::string& p : planners) {
+      data += "," + p + "_analytic," + p + "_instant," + p + "_detection";
     }
     data += "\n";
-  }
-  sim::WriteFileAtomically(plots / "fig7.csv", data);
-  std::string fig7 =
+    for (int k = 0; k < steps; ++k) {
+      data += FormatNumber(scenario.TimeAt(k + 1));
+      for (const planners::PlannerOutcome& o : example.planners) {
+        AppendCells(data, {o.pd_sum[k], static_cast<double>(o.counts.inside[k]) / m,
+                           static_cast<double>(o.counts.detected[k]) / m});
+      }
+      data += "\n";
+    }
+    return data;
+  });
+  out.fig7_gp =
       "# Fig. 7 of Wei & Ferrari (2015) for one initial condition, written by trackcover "
       "montecarlo from fig7.csv.\n"
       "# Run here with `gnuplot fig7.gp` to redraw ../fig7.png.\n" +
@@ -198,10 +209,18 @@ void WriteMonteCarloPlots(const fs::path& dir, const sim::Scenario& scenario,
       "plot for [i=1:n] 'fig7.csv' using 1:(column(3*i+1)) with lines lw 2 lc rgb "
       "word(colors,i) title word(names,i)\n"
       "unset multiplot\n";
-  sim::WriteFileAtomically(plots / "fig7.gp", fig7);
+  return out;
+}
 
-  RunGnuplot(plots, "fig8.gp", dir / "fig8.png");
-  RunGnuplot(plots, "fig7.gp", dir / "fig7.png");
+void WriteMonteCarloPlots(const fs::path& dir, const MonteCarloPlots& plots) {
+  const fs::path plots_dir = dir / "plots";
+  fs::create_directories(plots_dir);
+  sim::WriteFileAtomically(plots_dir / "fig8.csv", plots.fig8_csv);
+  sim::WriteFileAtomically(plots_dir / "fig8.gp", plots.fig8_gp);
+  sim::WriteFileAtomically(plots_dir / "fig7.csv", plots.fig7_csv);
+  sim::WriteFileAtomically(plots_dir / "fig7.gp", plots.fig7_gp);
+  RunGnuplot(plots_dir, "fig8.gp", dir / "fig8.png");
+  RunGnuplot(plots_dir, "fig7.gp", dir / "fig7.png");
 }
 
 }  // namespace trackcover::tools

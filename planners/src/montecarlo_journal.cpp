@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -11,6 +12,7 @@
 #include <system_error>
 
 #include "byte_codec.hpp"
+#include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::planners {
 namespace {
@@ -37,8 +39,9 @@ std::string JoinInts(const std::vector<int>& values) {
   return out;
 }
 
+// A journal that cannot be written is an output failure (full disk), not an internal bug.
 [[noreturn]] void ThrowErrno(const std::string& what) {
-  throw std::system_error(errno, std::generic_category(), what);
+  throw sim::OutputError(what + ": " + std::strerror(errno));
 }
 
 void WriteAll(int fd, std::string_view bytes, const std::filesystem::path& path) {

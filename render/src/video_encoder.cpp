@@ -236,7 +236,12 @@ void VideoEncoder::Finish() {
   }
   ::close(stderr_fd_);
   stderr_fd_ = -1;
-  std::filesystem::rename(temp_path_, path_);
+  std::error_code ec;
+  std::filesystem::rename(temp_path_, path_, ec);
+  if (ec) {
+    Abort();  // removes the temporary
+    throw VideoError("cannot rename the finished video to " + path_.string() + ": " + ec.message());
+  }
   finished_ = true;
 }
 

@@ -16,8 +16,8 @@ std::string TrajectoriesCsv(const MissionRecord& record) {
 std::string DetectionsCsv(const MissionRecord& record) {
   std::string out = "step,time,sensor,target\n";
   for (const DetectionEvent& e : record.detections) {
-    out += std::to_string(e.step) + "," + FormatNumber(e.time) + "," + std::to_string(e.sensor) +
-           "," + std::to_string(e.target) + "\n";
+    out += std::to_string(e.step) + "," + FormatNumber(e.time, "column 'time'") + "," +
+           std::to_string(e.sensor) + "," + std::to_string(e.target) + "\n";
   }
   return out;
 }
@@ -25,9 +25,9 @@ std::string DetectionsCsv(const MissionRecord& record) {
 std::string ContactsCsv(const MissionRecord& record) {
   std::string out = "step,time,vehicle,other\n";
   for (const ContactEvent& e : record.contacts) {
-    out += std::to_string(e.step) + "," + FormatNumber(e.time) + "," + std::to_string(e.vehicle) +
-           "," + (e.other == ContactEvent::kWall ? std::string("wall") : std::to_string(e.other)) +
-           "\n";
+    out += std::to_string(e.step) + "," + FormatNumber(e.time, "column 'time'") + "," +
+           std::to_string(e.vehicle) + "," +
+           (e.other == ContactEvent::kWall ? std::string("wall") : std::to_string(e.other)) + "\n";
   }
   return out;
 }
@@ -44,29 +44,36 @@ const std::vector<std::string>& MissionOutputFiles() {
 void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scenario,
                          const MissionRecord& record) {
   // Render every file before writing any, so a formatting failure writes nothing.
-  const std::string trajectories = TrajectoriesCsv(record);
-  const std::string controls =
-      PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
-  const std::string target =
-      PerStepTableCsv("step,time,target,x,y", record.times, record.target_positions);
-  const std::string detections = DetectionsCsv(record);
-  const std::string contacts = ContactsCsv(record);
-  JsonObject summary;
-  summary.Add("scenario", scenario.name)
-      .Add("planner", record.planner)
-      .Add("seed", static_cast<unsigned long long>(record.seed))
-      .Add("sensors", scenario.NumSensors())
-      .Add("targets", static_cast<int>(record.targets.size()))
-      .Add("steps", static_cast<int>(record.controls.size()))
-      .Add("time_step", scenario.time_step)
-      .Add("first_detection_time", record.first_detection_time)
-      .Add("detection_events", static_cast<int>(record.detections.size()))
-      .Add("contact_events", static_cast<int>(record.contacts.size()))
-      .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
-      .Add("clamped_controls", record.clamped_controls)
-      .Add("setup_seconds", record.setup_seconds)
-      .Add("wall_seconds", record.wall_seconds);
-  const std::string summary_text = summary.Text();
+  const std::string trajectories =
+      BuildOutput(dir / "trajectories.csv", [&] { return TrajectoriesCsv(record); });
+  const std::string controls = BuildOutput(dir / "controls.csv", [&] {
+    return PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
+  });
+  const std::string target = BuildOutput(dir / "target.csv", [&] {
+    return PerStepTableCsv("step,time,target,x,y", record.times, record.target_positions);
+  });
+  const std::string detections =
+      BuildOutput(dir / "detections.csv", [&] { return DetectionsCsv(record); });
+  const std::string contacts =
+      BuildOutput(dir / "contacts.csv", [&] { return ContactsCsv(record); });
+  const std::string summary_text = BuildOutput(dir / "summary.json", [&] {
+    JsonObject summary;
+    summary.Add("scenario", scenario.name)
+        .Add("planner", record.planner)
+        .Add("seed", static_cast<unsigned long long>(record.seed))
+        .Add("sensors", scenario.NumSensors())
+        .Add("targets", static_cast<int>(record.targets.size()))
+        .Add("steps", static_cast<int>(record.controls.size()))
+        .Add("time_step", scenario.time_step)
+        .Add("first_detection_time", record.first_detection_time)
+        .Add("detection_events", static_cast<int>(record.detections.size()))
+        .Add("contact_events", static_cast<int>(record.contacts.size()))
+        .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
+        .Add("clamped_controls", record.clamped_controls)
+        .Add("setup_seconds", record.setup_seconds)
+        .Add("wall_seconds", record.wall_seconds);
+    return summary.Text();
+  });
 
   WriteFileAtomically(dir / "trajectories.csv", trajectories);
   WriteFileAtomically(dir / "controls.csv", controls);

@@ -2,18 +2,23 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
-#include <system_error>
 
 namespace trackcover::sim {
 
-std::string FormatNumber(double value) {
+std::string FormatNumber(double value, std::string_view what) {
   if (!std::isfinite(value)) {
-    throw std::runtime_error("refusing to write a non-finite number (NaN or infinity)");
+    std::string message(what);
+    if (!message.empty()) message += ": ";
+    message += std::isnan(value) ? "NaN" : value > 0 ? "+infinity" : "-infinity";
+    throw OutputError(message + " is not a finite number; outputs never hold one");
   }
   if (value == 0.0) return "0";  // also maps -0 to 0, so signs of zeros never differ
   std::array<char, 32> buffer{};
@@ -21,22 +26,35 @@ std::string FormatNumber(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
+std::string BuildOutput(const std::filesystem::path& file,
+                        const std::function<std::string()>& build) {
+  try {
+    return build();
+  } catch (const OutputError& e) {
+    throw OutputError(file.string() + ": " + e.what());
+  }
+}
+
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
   std::filesystem::path temp = path;
   temp += ".tmp." + std::to_string(::getpid());
+  const auto fail = [&](int error, const std::string& what) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw OutputError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
+  };
   std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::system_error(errno, std::generic_category(), "cannot create " + temp.string());
-  }
-  const bool wrote = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!wrote || !flushed || !closed) {
-    const int error = errno;
-    std::filesystem::remove(temp);
-    throw std::system_error(error, std::generic_category(), "cannot write " + path.string());
-  }
-  std::filesystem::rename(temp, path);
+  if (file == nullptr) fail(errno, "create a temporary file for");
+  // errno of the first failing call: fclose after a failed write may report something else.
+  int error = 0;
+  if (std::fwrite(content.data(), 1, content.size(), file) != content.size()) error = errno;
+  if (error == 0 && std::fflush(file) != 0) error = errno;
+  if (error == 0 && ::fsync(::fileno(file)) != 0) error = errno;
+  if (std::fclose(file) != 0 && error == 0) error = errno;
+  if (error != 0) fail(error, "write");
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) fail(ec.value(), "rename the finished temporary file to");
 }
 
 std::string JsonQuote(std::string_view text) {
@@ -69,7 +87,7 @@ std::string JsonQuote(std::string_view text) {
 }
 
 JsonObject& JsonObject::Add(std::string_view key, double value) {
-  return AddRaw(key, FormatNumber(value));
+  return AddRaw(key, FormatNumber(value, "key '" + std::string(key) + "'"));
 }
 JsonObject& JsonObject::Add(std::string_view key, int value) {
   return AddRaw(key, std::to_string(value));
@@ -87,13 +105,17 @@ JsonObject& JsonObject::Add(std::string_view key, std::string_view value) {
   return AddRaw(key, JsonQuote(value));
 }
 JsonObject& JsonObject::Add(std::string_view key, std::optional<double> value) {
-  return AddRaw(key, value ? FormatNumber(*value) : "null");
+  return AddRaw(key, value ? FormatNumber(*value, "key '" + std::string(key) + "'") : "null");
 }
 JsonObject& JsonObject::Add(std::string_view key, const std::vector<double>& values) {
   std::string text = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) text += ", ";
-    text += FormatNumber(values[i]);
+    // The context is built only for the error: histories can be long.
+    text +=
+        std::isfinite(values[i])
+            ? FormatNumber(values[i])
+            : FormatNumber(values[i], "key '" + std::string(key) + "'[" + std::to_string(i) + "]");
   }
   return AddRaw(key, text + "]");
 }
@@ -118,13 +140,32 @@ std::string JsonObject::Text(bool indent) const {
 
 std::string PerStepTableCsv(std::string_view header, const std::vector<double>& times,
                             const std::vector<std::vector<Eigen::Vector2d>>& rows) {
+  // The header's fields name the columns in error messages.
+  std::vector<std::string> columns;
+  for (std::size_t start = 0; start <= header.size();) {
+    const std::size_t end = std::min(header.find(',', start), header.size());
+    columns.emplace_back(header.substr(start, end - start));
+    start = end + 1;
+  }
+  columns.resize(5);
   std::string out(header);
   out += "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
+    // Contexts are built only for an error: these tables have millions of cells.
+    const auto where = [&](int c, const std::string& entity) {
+      return "column '" + columns[c] + "' (step " + std::to_string(k) +
+             (entity.empty() ? "" : ", " + columns[2] + " " + entity) + ")";
+    };
+    if (!std::isfinite(times[k])) FormatNumber(times[k], where(1, ""));
     const std::string prefix = std::to_string(k) + "," + FormatNumber(times[k]) + ",";
     for (std::size_t e = 0; e < rows[k].size(); ++e) {
-      out += prefix + std::to_string(e) + "," + FormatNumber(rows[k][e].x()) + "," +
-             FormatNumber(rows[k][e].y()) + "\n";
+      const Eigen::Vector2d& p = rows[k][e];
+      if (!p.allFinite()) {
+        const int c = std::isfinite(p.x()) ? 4 : 3;
+        FormatNumber(p[c - 3], where(c, std::to_string(e)));
+      }
+      out +=
+          prefix + std::to_string(e) + "," + FormatNumber(p.x()) + "," + FormatNumber(p.y()) + "\n";
     }
   }
   return out;

@@ -3,7 +3,9 @@
 // whole or not at all; and a small JSON object builder.
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -11,15 +13,30 @@
 
 namespace trackcover::sim {
 
-// Shortest text that reads back to the same double. NaN or infinity throws: no output file
-// ever carries them.
-std::string FormatNumber(double value);
+// An output that is not written: a value that is NaN or infinite, or a file the system would
+// not take (full disk, permissions). The message names the file and, for a value, its column
+// or key. main() reports it as "error: ..." with exit 1 (docs/hardening.md).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
-// Writes to a temporary name in the same directory and renames it over `path`, so a crash or
-// a full disk never leaves a half-written file.
+// Shortest text that reads back to the same double. NaN or infinity throws OutputError naming
+// `what` (a column or key, if given): no output file ever carries them.
+std::string FormatNumber(double value, std::string_view what = {});
+
+// The text of `file` from `build`, with `file` named in any OutputError it throws; build every
+// file of a run this way before writing any, so a bad value writes nothing.
+std::string BuildOutput(const std::filesystem::path& file,
+                        const std::function<std::string()>& build);
+
+// Writes to a temporary name in the same directory, fsyncs and renames it over `path`, so a
+// crash or a full disk never leaves a half-written file; on failure the temporary is removed
+// and OutputError names `path` and the system's reason.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
-// Keys keep insertion order, so the text is deterministic.
+// Keys keep insertion order, so the text is deterministic. A NaN or infinite value throws
+// OutputError naming its key.
 class JsonObject {
  public:
   JsonObject& Add(std::string_view key, double value);
@@ -45,7 +62,8 @@ class JsonObject {
 std::string JsonQuote(std::string_view text);
 
 // "step,time,<entity>,<a>,<b>" rows, one per entity per step: rows[k][e] at times[k]. The one
-// writer of every per-step trajectory, control and target table.
+// writer of every per-step trajectory, control and target table. A NaN or infinite value
+// throws OutputError naming its column, step and entity.
 std::string PerStepTableCsv(std::string_view header, const std::vector<double>& times,
                             const std::vector<std::vector<Eigen::Vector2d>>& rows);
 

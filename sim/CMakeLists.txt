@@ -12,6 +12,7 @@ add_library(trackcover_sim
   src/mission.cpp
   src/mission_io.cpp
   src/output_files.cpp
+  src/resources.cpp
   # track coverage (issue 3): beliefs, exact and fast P_d
   src/belief.cpp
   src/belief_build.cpp

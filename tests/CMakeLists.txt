@@ -5,6 +5,7 @@ add_executable(test_sim
   sim/test_vehicle.cpp
   sim/test_scenario_loader.cpp
   sim/test_world.cpp
+  sim/test_resources.cpp
   sim/test_output_files.cpp
 )
 target_link_libraries(test_sim PRIVATE trackcover::sim Catch2::Catch2WithMain trackcover_warnings)

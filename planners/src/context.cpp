@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "trackcover/sim/resources.hpp"
+
 namespace trackcover::planners {
 
 PlanningContext::PlanningContext(const sim::Scenario& scenario, int threads)
@@ -24,6 +26,8 @@ const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
   std::lock_guard lock(fast_mutex_);
   std::unique_ptr<sim::FastCoverage>& slot = fast_by_steps_[steps];
   if (!slot) {
+    // Refused before anything is allocated, at the scenario key to change.
+    sim::CheckMarginalTable(scenario_, steps, threads_);
     std::vector<double> times;
     times.reserve(steps);
     const double dt = (scenario_.tf - scenario_.t0) / steps;

@@ -2,8 +2,33 @@
 
 #include "direct_nlp.hpp"
 #include "optimal_control_planner.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::planners {
+namespace {
+
+// NLP variables (K (nx + 2) per vehicle) Ipopt is given at most: its sparse factorisation
+// grows faster than linearly (n = 5, K = 100: 2000 variables, ~70 s on this machine) and its
+// indices are ints; 2e5 already means hours.
+constexpr double kMaxDirectVariables = 2e5;
+
+void CheckDirectSize(const sim::Scenario& scenario, int steps) {
+  double variables = 0.0;
+  for (const sim::SensorSpec& s : scenario.sensors) {
+    variables += static_cast<double>(steps) * (s.dynamics.StateDim() + 2);
+  }
+  if (variables > kMaxDirectVariables) {
+    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+                             "the direct NLP would have " + sim::DescribeCount(variables) +
+                                 " variables (" + std::to_string(steps) + " steps x " +
+                                 std::to_string(scenario.NumSensors()) +
+                                 " vehicles x (states + 2 controls)), more than the limit of " +
+                                 sim::DescribeCount(kMaxDirectVariables) +
+                                 ": lower planner.params.steps, use fewer vehicles, or use vim");
+  }
+}
+
+}  // namespace
 
 PlannerEntry DirectPlannerEntry() {
   PlannerEntry entry;
@@ -26,6 +51,9 @@ PlannerEntry DirectPlannerEntry() {
                           1.0,
                           {},
                           "Ipopt's convergence tolerance (tol)"});
+  entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
+    CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
+  };
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     DirectSettings settings;

@@ -40,7 +40,9 @@ ParamValues PlannerRegistry::Validate(const sim::Scenario& scenario) const {
         scenario.planner.where, "planner.name",
         "unknown planner '" + scenario.planner.name + "'; expected one of: " + known);
   }
-  return ValidateParams(entry->name, entry->params, scenario.planner.params);
+  ParamValues values = ValidateParams(entry->name, entry->params, scenario.planner.params);
+  if (entry->check) entry->check(scenario, values);
+  return values;
 }
 
 std::unique_ptr<sim::Planner> PlannerRegistry::Create(const PlanningContext& context) const {

@@ -14,9 +14,6 @@
 namespace trackcover::sim::coverage_detail {
 namespace {
 
-// Beyond this Mahalanobis radius the Gaussian is below 1e-16 of its peak.
-constexpr double kGaussianReach = 8.6;
-
 // Point values of N(mu, Sigma) at the nodes; where the smallest standard deviation is under
 // 1.5 cells the point values would alias, so each node gets its cell's average instead.
 Box<double> InitialGaussian(const TargetModel& target, const GridGeometry& grid) {

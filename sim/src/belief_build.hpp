@@ -28,6 +28,10 @@ inline Rect GridRect(const GridGeometry& g) {
   return Rect{0, 0, g.nx, g.ny};
 }
 
+// Beyond this Mahalanobis radius the Gaussian f_X1 is below 1e-16 of its peak: the belief
+// starts inside mu +- kGaussianReach sigma.
+inline constexpr double kGaussianReach = 8.6;
+
 // Mass below which a border row or column of a density box is dropped, per unit total.
 inline constexpr double kBeliefTrimMass = 1e-12;
 // Values (and spline coefficients) below this fraction of the box's largest are set to zero.

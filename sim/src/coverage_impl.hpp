@@ -31,6 +31,10 @@ struct IntervalTime {
 };
 IntervalTime LocateTime(const TargetModel& target, double t);
 
+// Nodes per axis of the belief grid over the region plus the margin, as doubles so that a
+// size check can run before they become ints.
+Eigen::Vector2d BeliefGridNodes(const Region& region, const CoverageSettings& settings);
+
 DensityGrid ToDensityGrid(const GridGeometry& grid, Box<double> box);
 Box<double> ToBox(const DensityGrid& density);
 

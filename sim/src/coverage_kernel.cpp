@@ -40,16 +40,19 @@ Box<double> DisplacementKernel(const ScalarDistribution& heading, const ScalarDi
   return k;
 }
 
+KernelNodeCounts KernelNodeCountsFor(const ScalarDistribution& heading,
+                                     const ScalarDistribution& speed, double tau,
+                                     double node_spacing) {
+  const double reach = tau * std::max(speed.high, 0.0);
+  return {2.0 + std::ceil(reach * std::max(heading.high - heading.low, 0.0) / node_spacing),
+          2.0 + std::ceil(tau * std::max(speed.high - speed.low, 0.0) / node_spacing)};
+}
+
 void DisplacementKernelInto(const ScalarDistribution& heading, const ScalarDistribution& speed,
                             double tau, double cell, double node_spacing, Box<double>* kernel) {
-  const double reach = tau * std::max(speed.high, 0.0);
-  const int n_heading =
-      2 +
-      static_cast<int>(std::ceil(reach * std::max(heading.high - heading.low, 0.0) / node_spacing));
-  const int n_speed =
-      2 + static_cast<int>(std::ceil(tau * std::max(speed.high - speed.low, 0.0) / node_spacing));
-  const ProbabilityNodes th = DistributionNodes(heading, n_heading);
-  const ProbabilityNodes sp = DistributionNodes(speed, n_speed);
+  const KernelNodeCounts counts = KernelNodeCountsFor(heading, speed, tau, node_spacing);
+  const ProbabilityNodes th = DistributionNodes(heading, static_cast<int>(counts.heading));
+  const ProbabilityNodes sp = DistributionNodes(speed, static_cast<int>(counts.speed));
 
   // Bounding box of all deposits, in index units.
   int kx0 = std::numeric_limits<int>::max(), ky0 = kx0;

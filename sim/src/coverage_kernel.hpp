@@ -17,6 +17,17 @@ struct ProbabilityNodes {
 // zero-width support) gives one node. `n` is the node count for a proper support.
 ProbabilityNodes DistributionNodes(const ScalarDistribution& d, int n);
 
+// Quadrature nodes per variable of DisplacementKernel: enough that neighbouring deposits are at
+// most `node_spacing` apart in displacement. Doubles, so a size check can run before the
+// counts become ints (resources.cpp).
+struct KernelNodeCounts {
+  double heading = 0.0;
+  double speed = 0.0;
+};
+KernelNodeCounts KernelNodeCountsFor(const ScalarDistribution& heading,
+                                     const ScalarDistribution& speed, double tau,
+                                     double node_spacing);
+
 // Kernel K with out = sum_k K[k] c[. - k] for grid spacing `cell`: the heading/speed product
 // quadrature spaced at most `node_spacing` metres apart in displacement, each node deposited
 // with its four-by-four cubic B-spline weights.

@@ -11,6 +11,7 @@
 #include "coverage_marginal.hpp"
 #include "coverage_spline.hpp"
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::sim {
 namespace {
@@ -66,14 +67,15 @@ CoverageModel CoverageModel::Build(const TargetModel& target, const Region& regi
   g.cell = settings.cell_size;
   g.x0 = region.x_min - settings.margin;
   g.y0 = region.y_min - settings.margin;
-  const double nx = std::ceil((region.Width() + 2.0 * settings.margin) / g.cell) + 1.0;
-  const double ny = std::ceil((region.Height() + 2.0 * settings.margin) / g.cell) + 1.0;
-  if (!(nx * ny <= 2.0e8)) {
-    throw std::invalid_argument("coverage: grid of " + std::to_string(nx) + " x " +
-                                std::to_string(ny) + " nodes is too large; raise cell_size");
+  const Eigen::Vector2d nodes = coverage_detail::BeliefGridNodes(region, settings);
+  // Scenarios are checked with their key's location at load (resources.hpp); this guards
+  // direct callers.
+  if (!(nodes.prod() <= limits::kMaxGridNodes)) {
+    throw std::invalid_argument("coverage: grid of " + DescribeCount(nodes.x()) + " x " +
+                                DescribeCount(nodes.y()) + " nodes is too large; raise cell_size");
   }
-  g.nx = static_cast<int>(nx);
-  g.ny = static_cast<int>(ny);
+  g.nx = static_cast<int>(nodes.x());
+  g.ny = static_cast<int>(nodes.y());
 
   coverage_detail::BeliefChain chain = coverage_detail::BuildBeliefChain(target, g);
   impl->mass = chain.mass;
@@ -134,6 +136,11 @@ DensityGrid CoverageModel::MarginalDensity(double t) const {
 }
 
 namespace coverage_detail {
+
+Eigen::Vector2d BeliefGridNodes(const Region& region, const CoverageSettings& settings) {
+  return {std::ceil((region.Width() + 2.0 * settings.margin) / settings.cell_size) + 1.0,
+          std::ceil((region.Height() + 2.0 * settings.margin) / settings.cell_size) + 1.0};
+}
 
 IntervalTime LocateTime(const TargetModel& target, double t) {
   const double t0 = target.intervals.front().start;

@@ -43,6 +43,11 @@ ScenarioError::ScenarioError(SourceLocation where, std::string key_path, std::st
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}
 
+SourceLocation Scenario::Where(const std::string& key) const {
+  const auto it = locations.find(key);
+  return it != locations.end() ? it->second : SourceLocation{source_file, 0, 0};
+}
+
 int Scenario::NumSteps() const {
   return static_cast<int>(std::lround((tf - t0) / time_step));
 }

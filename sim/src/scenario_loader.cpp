@@ -9,6 +9,7 @@
 #include <numbers>
 #include <utility>
 
+#include "trackcover/sim/resources.hpp"
 #include "yaml_reader.hpp"
 
 namespace trackcover::sim {
@@ -16,10 +17,10 @@ namespace {
 
 // Times in the file are decimal literals, so interval boundaries and tf - t0 = K dt only hold
 // up to rounding; these tolerances absorb that and nothing more.
-constexpr double kTimeTolerance = 1e-9;                // absolute, on interval boundaries
-constexpr double kStepTolerance = 1e-9;                // relative, on (tf - t0) / time_step
-constexpr double kSymmetryTolerance = 1e-12;           // relative, on the covariance
-constexpr std::uint64_t kMaxSensorsPerGroup = 100000;  // guards int overflow downstream
+constexpr double kTimeTolerance = 1e-9;       // absolute, on interval boundaries
+constexpr double kStepTolerance = 1e-9;       // relative, on (tf - t0) / time_step
+constexpr double kSymmetryTolerance = 1e-12;  // relative, on the covariance
+// Keeps K an int; the memory and work limits (resources.hpp) refuse far fewer in practice.
 constexpr double kMaxSteps = 1e8;
 
 std::string Fmt(double value) {
@@ -152,13 +153,17 @@ Eigen::Matrix2d ReadCovariance(const YamlValue& value) {
   return c;
 }
 
-TargetModel ReadTarget(const YamlValue& value, double t0, double tf) {
+// `locations` gets each interval's place, for checks after loading.
+TargetModel ReadTarget(const YamlValue& value, double t0, double tf,
+                       std::map<std::string, SourceLocation>& locations) {
   YamlMap map(value, {"initial_position", "intervals"});
   TargetModel target;
   {
     YamlMap initial(map.Required("initial_position"), {"mean", "covariance"});
     target.initial_mean = initial.Required("mean").AsVector2();
-    target.initial_covariance = ReadCovariance(initial.Required("covariance"));
+    const YamlValue covariance = initial.Required("covariance");
+    locations[covariance.Path()] = covariance.Where();
+    target.initial_covariance = ReadCovariance(covariance);
     initial.Finish();
   }
   const YamlValue intervals = map.Required("intervals");
@@ -167,6 +172,7 @@ TargetModel ReadTarget(const YamlValue& value, double t0, double tf) {
   double expected_start = t0;
   for (std::size_t k = 0; k < items.size(); ++k) {
     YamlMap interval_map(items[k], {"start", "end", "heading", "speed"});
+    locations[items[k].Path()] = items[k].Where();
     const YamlValue start_value = interval_map.Required("start");
     const double start = start_value.AsNumber();
     if (std::abs(start - expected_start) > kTimeTolerance) {
@@ -275,13 +281,24 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region
     const YamlValue count_value = map.Required("count");
     const std::uint64_t count = count_value.AsUnsigned();
     if (count < 1) count_value.Fail("must be at least 1, got 0");
-    if (count > kMaxSensorsPerGroup) {
-      count_value.Fail("must be at most " + std::to_string(kMaxSensorsPerGroup) + ", got " +
-                       std::to_string(count));
+    // Checked per group, before expanding it: 10^7 vehicles would take gigabytes to list.
+    const double total = static_cast<double>(sensors.size()) + static_cast<double>(count);
+    if (total > limits::kMaxSensors) {
+      count_value.Fail("brings the vehicles to " + Fmt(total) + ", more than the limit of " +
+                       Fmt(limits::kMaxSensors) +
+                       " (start placement compares every pair); use fewer or smaller groups");
     }
     SensorSpec spec;
     spec.fov_radius = Positive(map.Required("fov_radius"));
-    if (const auto hull = map.Optional("hull_radius")) spec.hull_radius = Positive(*hull);
+    if (const auto hull = map.Optional("hull_radius")) {
+      spec.hull_radius = Positive(*hull);
+      if (spec.hull_radius < limits::kMinHullRadius) {
+        hull->Fail("must be at least " + Fmt(limits::kMinHullRadius) + " m, got " +
+                   Fmt(spec.hull_radius) +
+                   " (Box2D resolves contacts only to 0.005 m, and a sub-step moves a hull at "
+                   "most its diameter)");
+      }
+    }
     spec.dynamics = ReadDynamics(map.Required("dynamics"));
 
     const YamlValue positions = map.Required("initial_positions");
@@ -327,10 +344,14 @@ PlannerSpec ReadPlanner(const YamlValue& value) {
   return planner;
 }
 
-CoverageGridSpec ReadCoverage(const YamlValue& value) {
+CoverageGridSpec ReadCoverage(const YamlValue& value,
+                              std::map<std::string, SourceLocation>& locations) {
   YamlMap map(value, {"cell_size", "margin"});
   CoverageGridSpec coverage;
-  if (const auto cell = map.Optional("cell_size")) coverage.cell_size = Positive(*cell);
+  if (const auto cell = map.Optional("cell_size")) {
+    coverage.cell_size = Positive(*cell);
+    locations[cell->Path()] = cell->Where();
+  }
   if (const auto margin = map.Optional("margin")) coverage.margin = NonNegative(*margin);
   map.Finish();
   return coverage;
@@ -351,16 +372,23 @@ Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name)
     scenario.description = description->AsString();
   }
   scenario.seed = root.Required("seed").AsUnsigned();
-  scenario.region = ReadRegion(root.Required("region"));
-  ReadHorizon(root.Required("horizon"), scenario);
-  ReadTimeStep(root.Required("time_step"), scenario);
-  scenario.target = ReadTarget(root.Required("target"), scenario.t0, scenario.tf);
-  scenario.sensors = ReadSensors(root.Required("sensors"), scenario.region);
+  const auto located = [&](const char* key) {
+    const YamlValue value = root.Required(key);
+    scenario.locations[key] = value.Where();
+    return value;
+  };
+  scenario.region = ReadRegion(located("region"));
+  ReadHorizon(located("horizon"), scenario);
+  ReadTimeStep(located("time_step"), scenario);
+  scenario.target = ReadTarget(located("target"), scenario.t0, scenario.tf, scenario.locations);
+  scenario.sensors = ReadSensors(located("sensors"), scenario.region);
   scenario.planner = ReadPlanner(root.Required("planner"));
   if (const auto coverage = root.Optional("coverage")) {
-    scenario.coverage = ReadCoverage(*coverage);
+    scenario.coverage = ReadCoverage(*coverage, scenario.locations);
   }
   root.Finish();
+  // Last, once every size is known: refuses what would not fit in memory or time.
+  CheckScenarioResources(scenario);
   return scenario;
 }
 

@@ -22,6 +22,9 @@ struct PlannerEntry {
   std::string summary;
   std::vector<ParamDecl> params;
   PlannerFactory make;
+  // Optional: checks of the whole scenario (problem sizes) that Validate runs after the
+  // parameters, before anything is built; throws ScenarioError.
+  std::function<void(const sim::Scenario&, const ParamValues&)> check;
 };
 
 class PlannerRegistry {
@@ -32,7 +35,7 @@ class PlannerRegistry {
   const std::vector<PlannerEntry>& Entries() const { return entries_; }
   // The context scenario's planner (name and params), validated; unknown name -> ScenarioError.
   std::unique_ptr<sim::Planner> Create(const PlanningContext& context) const;
-  // Checks name and parameters without building anything.
+  // Checks name, parameters and the entry's own check without building anything.
   ParamValues Validate(const sim::Scenario& scenario) const;
 
  private:

@@ -3,6 +3,7 @@
 // from YAML (scenario_loader.hpp). Everything a step changes lives in WorldState instead.
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -86,7 +87,12 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
   PlannerSpec planner;
   CoverageGridSpec coverage;
+  // Where keys were read ("time_step", "sensors", "target.intervals[2]", ...), so that checks
+  // after loading (resources.hpp) still point at the line to change.
+  std::map<std::string, SourceLocation> locations;
 
+  // The location of `key`, or of the file alone when it was not recorded.
+  SourceLocation Where(const std::string& key) const;
   int NumSensors() const { return static_cast<int>(sensors.size()); }
   // K: the horizon is an integer number of world steps (checked at load).
   int NumSteps() const;

@@ -1,0 +1,323 @@
+// Upper-bound memory and work estimates from a scenario's sizes, and the checks that refuse
+// what would not fit (resources.hpp; formulas in docs/hardening.md).
+#include "trackcover/sim/resources.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+#include "belief_build.hpp"
+#include "coverage_impl.hpp"
+#include "coverage_kernel.hpp"
+#include "trackcover/sim/coverage.hpp"
+
+namespace trackcover::sim {
+namespace {
+
+// Bytes per belief-grid node of each kind of box (the boxes are trimmed to the target's
+// reach, so only reachable nodes count): a belief's values and spline coefficients (double)
+// and its fast-path coefficients (float); a marginal builder's buffers (kernel, convolution,
+// prefilter, two upsampling stages, values: at most six doubles); a stored marginal (float).
+constexpr double kBeliefBytesPerNode = 8 + 8 + 4;
+constexpr double kScratchBytesPerNode = 6 * 8;
+constexpr double kMarginalBytesPerNode = 4;
+constexpr double kMarginalOverheadBytes = 64;  // the box header of one stored marginal
+// Nodes added to a box side for the spline prefilter's padding (20 per side) and trim borders.
+constexpr double kBoxPadNodes = 48;
+// Per vehicle and step of a mission record: the state (VectorXd header 16 B, heap 8 nx B plus
+// ~16 B of allocator overhead), the control (16 B) and two CSV rows (~64 B each).
+constexpr double kVehicleStepBytes = 16 + 16 + 16 + 2 * 64;
+constexpr double kStateBytesPerDim = 8;
+// Per target and step: the position (16 B) and a target.csv row (~64 B).
+constexpr double kTargetStepBytes = 16 + 64;
+constexpr double kBox2dBodyBytes = 1024;
+// Above this many times the marginal table is estimated from this many evenly spaced samples.
+constexpr int kMarginalSamples = 100000;
+
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+// Whether the heading arc [lo, hi] holds `angle` modulo 2 pi.
+bool ArcContains(double lo, double hi, double angle) {
+  const double turn = 2.0 * std::numbers::pi;
+  return angle + turn * std::ceil((lo - angle) / turn) <= hi;
+}
+
+// [min, max] of v cos(theta) (x) or v sin(theta) over the interval's heading and speed
+// supports; v >= 0, so each bound is at an end of the speed support.
+Range VelocityRange(const ManeuverInterval& in, bool x) {
+  const auto f = [x](double a) { return x ? std::cos(a) : std::sin(a); };
+  const double lo = in.heading.low;
+  const double hi = in.heading.high;
+  double f_min = std::min(f(lo), f(hi));
+  double f_max = std::max(f(lo), f(hi));
+  const double peak = x ? 0.0 : 0.5 * std::numbers::pi;  // where f = 1
+  if (ArcContains(lo, hi, peak)) f_max = 1.0;
+  if (ArcContains(lo, hi, peak + std::numbers::pi)) f_min = -1.0;
+  const double v_lo = in.speed.low;
+  const double v_hi = in.speed.high;
+  return {f_min >= 0.0 ? v_lo * f_min : v_hi * f_min, f_max >= 0.0 ? v_hi * f_max : v_lo * f_max};
+}
+
+struct Extent {
+  Range x;
+  Range y;
+};
+
+// Where the target can be at time t: x1's Gaussian reach plus every displacement so far.
+Extent ReachAt(const TargetModel& target, double t) {
+  const Eigen::Vector2d& mu = target.initial_mean;
+  const double rx = coverage_detail::kGaussianReach * std::sqrt(target.initial_covariance(0, 0));
+  const double ry = coverage_detail::kGaussianReach * std::sqrt(target.initial_covariance(1, 1));
+  Extent e{{mu.x() - rx, mu.x() + rx}, {mu.y() - ry, mu.y() + ry}};
+  for (const ManeuverInterval& in : target.intervals) {
+    const double tau = std::clamp(t - in.start, 0.0, in.Duration());
+    if (!(tau > 0.0)) break;
+    const Range vx = VelocityRange(in, true);
+    const Range vy = VelocityRange(in, false);
+    e.x = {e.x.lo + vx.lo * tau, e.x.hi + vx.hi * tau};
+    e.y = {e.y.lo + vy.lo * tau, e.y.hi + vy.hi * tau};
+  }
+  return e;
+}
+
+// The belief grid: origin, cell and nodes per axis.
+struct GridFrame {
+  double x0 = 0.0;
+  double y0 = 0.0;
+  double cell = 1.0;
+  Eigen::Vector2d nodes = Eigen::Vector2d::Zero();
+};
+
+GridFrame FrameOf(const Scenario& scenario, const CoverageSettings& settings) {
+  return {scenario.region.x_min - settings.margin, scenario.region.y_min - settings.margin,
+          settings.cell_size, coverage_detail::BeliefGridNodes(scenario.region, settings)};
+}
+
+// Nodes along one axis of a box over [lo, hi] clipped to the grid, padded.
+double AxisNodes(const Range& r, double origin, double cell, double nodes) {
+  const double a = std::max(r.lo, origin);
+  const double b = std::min(r.hi, origin + (nodes - 1.0) * cell);
+  if (b < a) return 0.0;  // off the grid: nothing is stored
+  return std::min(nodes, (b - a) / cell + kBoxPadNodes);
+}
+
+double BoxNodes(const Extent& e, const GridFrame& g) {
+  return AxisNodes(e.x, g.x0, g.cell, g.nodes.x()) * AxisNodes(e.y, g.y0, g.cell, g.nodes.y());
+}
+
+// Nodes of the displacement kernel of a whole interval, unclipped (convolutions are cropped to
+// the grid only after they are computed).
+Eigen::Vector2d KernelBox(const ManeuverInterval& in, double cell) {
+  const Range vx = VelocityRange(in, true);
+  const Range vy = VelocityRange(in, false);
+  return {(vx.hi - vx.lo) * in.Duration() / cell + 4.0,
+          (vy.hi - vy.lo) * in.Duration() / cell + 4.0};
+}
+
+// Box2D sub-steps per world step: a sub-step moves a hull at most min(its diameter, 1 m).
+// The top speed is known for the integrator models (|u| <= sqrt 2 with |u_i| <= 1); a
+// general LTI model counts one sub-step (its speed has no bound from the file alone).
+double SubStepsPerStep(const Scenario& scenario) {
+  double translation = 0.0;
+  double hull = std::numeric_limits<double>::infinity();
+  for (const SensorSpec& s : scenario.sensors) {
+    hull = std::min(hull, s.hull_radius);
+    const VehicleDynamics& d = s.dynamics;
+    double speed = 0.0;
+    if (d.kind == DynamicsKind::kSingleIntegrator) {
+      speed = d.b.cwiseAbs().maxCoeff();
+    } else if (d.kind == DynamicsKind::kDoubleIntegrator && d.a(2, 2) < 0.0) {
+      speed = d.b.cwiseAbs().maxCoeff() / -d.a(2, 2);  // terminal speed max_accel / damping
+    }
+    translation = std::max(translation, std::sqrt(2.0) * speed * scenario.time_step);
+  }
+  if (scenario.sensors.empty()) return 1.0;
+  return std::max(1.0, std::ceil(translation / std::min(2.0 * hull, 1.0) - 1e-9));
+}
+
+[[noreturn]] void Refuse(const Scenario& scenario, const std::string& key,
+                         const std::string& message) {
+  throw ScenarioError(scenario.Where(key), key, message);
+}
+
+// The key whose value sets the belief grid's cell: coverage.cell_size when given.
+std::string CellKey(const Scenario& scenario) {
+  return scenario.coverage.cell_size ? "coverage.cell_size" : "region";
+}
+
+std::string CellAdvice(const Scenario& scenario, const CoverageSettings& settings) {
+  return scenario.coverage.cell_size
+             ? "raise coverage.cell_size (now " + DescribeCount(settings.cell_size) + " m)"
+             : "set coverage.cell_size above the automatic " + DescribeCount(settings.cell_size) +
+                   " m (min(r_min / 5, sigma_min / 3)), or shrink the region";
+}
+
+}  // namespace
+
+std::string DescribeCount(double count) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", count);
+  return text;
+}
+
+std::string DescribeBytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+  return text;
+}
+
+ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
+                                   double marginal_times) {
+  ResourceEstimate r;
+  const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+  const GridFrame grid = FrameOf(scenario, settings);
+  r.grid_nodes = grid.nodes.prod();
+  const TargetModel& target = scenario.target;
+
+  double largest_conv = 0.0;
+  for (std::size_t j = 0; j < target.intervals.size(); ++j) {
+    const ManeuverInterval& in = target.intervals[j];
+    const double belief = BoxNodes(ReachAt(target, in.start), grid);
+    r.belief_bytes += kBeliefBytesPerNode * belief;
+    const coverage_detail::KernelNodeCounts counts =
+        coverage_detail::KernelNodeCountsFor(in.heading, in.speed, in.Duration(), 0.5 * grid.cell);
+    if (counts.heading * counts.speed > r.kernel_nodes) {
+      r.kernel_nodes = counts.heading * counts.speed;
+      r.kernel_interval = static_cast<int>(j);
+    }
+    // The convolution's output spans the belief's box plus the kernel's, before cropping.
+    const Eigen::Vector2d kernel = KernelBox(in, grid.cell);
+    const double reach = std::max(in.speed.high, 0.0) * in.Duration() / grid.cell;
+    if (!(reach <= r.reach_cells)) {  // NaN-safe: an infinite reach is kept
+      r.reach_cells = reach;
+      r.reach_interval = static_cast<int>(j);
+    }
+    const double side = std::sqrt(std::max(belief, 1.0));
+    largest_conv = std::max(largest_conv, (side + kernel.x()) * (side + kernel.y()));
+  }
+  r.scratch_bytes_per_thread = kScratchBytesPerNode * largest_conv;
+  r.belief_bytes += r.scratch_bytes_per_thread;
+
+  const double n = scenario.NumSensors();
+  const double steps = scenario.NumSteps();
+  r.vehicle_substeps = n * steps * SubStepsPerStep(scenario);
+  double state_dims = 0.0;
+  for (const SensorSpec& s : scenario.sensors) state_dims += s.dynamics.StateDim();
+  r.mission_bytes = (steps + 1.0) * (n * kVehicleStepBytes + kStateBytesPerDim * state_dims +
+                                     num_targets * kTargetStepBytes) +
+                    n * kBox2dBodyBytes;
+
+  if (marginal_times > 0) {
+    const double samples = std::min(marginal_times, static_cast<double>(kMarginalSamples));
+    const double span = scenario.tf - scenario.t0;
+    double sum = 0.0;
+    for (double k = 1; k <= samples; ++k) {
+      sum += BoxNodes(ReachAt(target, scenario.t0 + span * k / samples), grid);
+    }
+    r.marginal_bytes =
+        marginal_times * (kMarginalOverheadBytes + kMarginalBytesPerNode * sum / samples);
+  }
+  return r;
+}
+
+void CheckScenarioResources(const Scenario& scenario) {
+  const double n = scenario.NumSensors();
+  if (n > limits::kMaxSensors) {
+    Refuse(scenario, "sensors",
+           "the groups add up to " + DescribeCount(n) + " vehicles, more than the limit of " +
+               DescribeCount(limits::kMaxSensors) +
+               " (start placement compares every pair); use fewer or smaller groups");
+  }
+  const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+  const ResourceEstimate r = EstimateResources(scenario);
+  if (!(r.grid_nodes <= limits::kMaxGridNodes)) {
+    const Eigen::Vector2d nodes = coverage_detail::BeliefGridNodes(scenario.region, settings);
+    Refuse(scenario, CellKey(scenario),
+           "the belief grid would have " + DescribeCount(nodes.x()) + " x " +
+               DescribeCount(nodes.y()) + " nodes (region plus a margin of " +
+               DescribeCount(settings.margin) + " m per side, cell " +
+               DescribeCount(settings.cell_size) + " m), more than the limit of " +
+               DescribeCount(limits::kMaxGridNodes) + ": " + CellAdvice(scenario, settings) +
+               ", or lower coverage.margin");
+  }
+  const double sigma_min = std::sqrt(
+      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scenario.target.initial_covariance)
+                   .eigenvalues()
+                   .minCoeff(),
+               0.0));
+  if (!(1.5 * settings.cell_size / sigma_min <= limits::kMaxGaussianSubsamples)) {
+    Refuse(scenario, "target.initial_position.covariance",
+           "its smallest standard deviation, " + DescribeCount(sigma_min) + " m, is below " +
+               DescribeCount(1.5 / limits::kMaxGaussianSubsamples) + " of the belief cell (" +
+               DescribeCount(settings.cell_size) +
+               " m), which cell-averaging cannot resolve: widen the covariance or lower "
+               "coverage.cell_size");
+  }
+  if (!(r.reach_cells <= limits::kMaxReachCells)) {
+    const std::string key = "target.intervals[" + std::to_string(r.reach_interval) + "]";
+    Refuse(scenario, key,
+           "the target may move " + DescribeCount(r.reach_cells * settings.cell_size) +
+               " m in this interval, " + DescribeCount(r.reach_cells) + " grid cells of " +
+               DescribeCount(settings.cell_size) + " m, more than the limit of " +
+               DescribeCount(limits::kMaxReachCells) + ": lower its top speed or shorten it");
+  }
+  if (!(r.kernel_nodes <= limits::kMaxKernelNodes)) {
+    const std::string key = "target.intervals[" + std::to_string(r.kernel_interval) + "]";
+    Refuse(scenario, key,
+           "the target's displacement over this interval spans " + DescribeCount(r.kernel_nodes) +
+               " quadrature nodes at cell " + DescribeCount(settings.cell_size) +
+               " m, more than the limit of " + DescribeCount(limits::kMaxKernelNodes) +
+               ": narrow its speed or heading support, shorten it, or " +
+               CellAdvice(scenario, settings));
+  }
+  if (!(r.belief_bytes <= limits::kMemoryBytes)) {
+    Refuse(scenario, CellKey(scenario),
+           "the target beliefs need about " + DescribeBytes(r.belief_bytes) +
+               ", more than the limit of " + DescribeBytes(limits::kMemoryBytes) + ": " +
+               CellAdvice(scenario, settings));
+  }
+  if (!(r.vehicle_substeps <= limits::kMaxVehicleSubSteps)) {
+    Refuse(scenario, "time_step",
+           DescribeCount(n) + " vehicles x " + std::to_string(scenario.NumSteps()) + " steps x " +
+               DescribeCount(r.vehicle_substeps / std::max(1.0, n * scenario.NumSteps())) +
+               " Box2D sub-steps per step = " + DescribeCount(r.vehicle_substeps) +
+               " vehicle sub-steps, more than the limit of " +
+               DescribeCount(limits::kMaxVehicleSubSteps) +
+               " (hours of simulation): use a longer time_step, fewer vehicles, or larger hulls "
+               "(a sub-step moves a hull at most its diameter)");
+  }
+  if (!(r.mission_bytes + r.belief_bytes <= limits::kMemoryBytes)) {
+    Refuse(scenario, "time_step",
+           "a mission record of " + std::to_string(scenario.NumSteps()) + " steps x " +
+               DescribeCount(n) + " vehicles needs about " + DescribeBytes(r.mission_bytes) +
+               ", more than the limit of " + DescribeBytes(limits::kMemoryBytes) +
+               ": use a longer time_step or fewer vehicles");
+  }
+}
+
+void CheckMarginalTable(const Scenario& scenario, int num_times, int threads) {
+  const ResourceEstimate r = EstimateResources(scenario, 1, num_times);
+  const double workers =
+      threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());  // 0: all cores
+  const double bytes =
+      r.marginal_bytes + r.belief_bytes + (workers - 1) * r.scratch_bytes_per_thread;
+  if (!(bytes <= limits::kMemoryBytes)) {
+    const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+    const bool world_steps = num_times == scenario.NumSteps();
+    Refuse(scenario, world_steps ? "time_step" : CellKey(scenario),
+           "the target pdf precomputed at " + std::to_string(num_times) + " times needs about " +
+               DescribeBytes(bytes) + ", more than the limit of " +
+               DescribeBytes(limits::kMemoryBytes) + ": " +
+               (world_steps ? "use a longer time_step (fewer steps), or " : "") +
+               CellAdvice(scenario, settings));
+  }
+}
+
+}  // namespace trackcover::sim

@@ -1,0 +1,102 @@
+// Resource limits (sim/resources.hpp): the shipped and benchmarked sizes load, absurd ones are
+// refused at the key to change, and the memory estimate bounds what is really allocated.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+
+#include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/resources.hpp"
+#include "trackcover/sim/scenario_loader.hpp"
+
+namespace {
+
+using trackcover::sim::LoadScenarioText;
+using trackcover::sim::ScenarioError;
+
+std::string ReadScenario(const std::string& name) {
+  std::ifstream in(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + name);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// paper_fig5 with one textual edit (the regex must match).
+std::string Fig5With(const std::string& pattern, const std::string& replacement) {
+  const std::string text = ReadScenario("paper_fig5.yaml");
+  const std::string edited = std::regex_replace(text, std::regex(pattern), replacement);
+  REQUIRE(edited != text);
+  return edited;
+}
+
+// The error's key path, and that its message names the file and a line.
+std::string RefusedKey(const std::string& text) {
+  try {
+    LoadScenarioText(text, "edit.yaml");
+  } catch (const ScenarioError& e) {
+    CHECK(e.where().file == "edit.yaml");
+    CHECK(e.where().line > 0);
+    return e.key_path();
+  }
+  FAIL("the scenario was accepted");
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("resources: shipped scenarios and the benchmarked n = 1000, K = 500 are allowed",
+          "[resources]") {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios")) {
+    CHECK_NOTHROW(trackcover::sim::LoadScenarioFile(entry.path().string()));
+  }
+  const auto big = LoadScenarioText(Fig5With("count: 20", "count: 1000"), "n1000.yaml");
+  REQUIRE(big.NumSensors() == 1000);
+  REQUIRE(big.NumSteps() == 500);
+  CHECK_NOTHROW(trackcover::sim::CheckMarginalTable(big, 500, 2));
+}
+
+TEST_CASE("resources: absurd sizes are refused at the key to change", "[resources]") {
+  // 10^10 belief cells.
+  CHECK(RefusedKey(ReadScenario("paper_fig5.yaml") + "coverage:\n  cell_size: 0.005\n") ==
+        "coverage.cell_size");
+  // 10^9 steps (K must stay an int), and 5e7 steps whose mission record would not fit.
+  CHECK(RefusedKey(Fig5With("time_step: 0.1", "time_step: 0.00000005")) == "time_step");
+  CHECK(RefusedKey(Fig5With("time_step: 0.1", "time_step: 0.000001")) == "time_step");
+  // 10^7 sensors: one group too large, or many groups adding up.
+  CHECK(RefusedKey(Fig5With("count: 20", "count: 10000000")) == "sensors[0].count");
+  const std::string group =
+      "  - count: 60000\n    fov_radius: 5\n    dynamics: {model: single_integrator, "
+      "max_speed: 10}\n    initial_positions: uniform\n";
+  CHECK(RefusedKey(Fig5With("sensors:\\n(  [- ].*\\n)+", "sensors:\n" + group + group)) ==
+        "sensors[1].count");
+  // A target that crosses kilometres per interval with a wide speed support.
+  CHECK(RefusedKey(Fig5With("speed: \\{distribution: uniform, low: 13, high: 16\\}",
+                            "speed: {distribution: uniform, low: 0, high: 100000}")) ==
+        "target.intervals[0]");
+  // A point-mass speed of 10^12 m/s: a tiny kernel, but offsets beyond any int.
+  CHECK(RefusedKey(Fig5With("speed: \\{distribution: uniform, low: 18, high: 22\\}",
+                            "speed: {distribution: uniform, low: 1e12, high: 1e12}")) ==
+        "target.intervals[1]");
+  // A start far narrower than the cell it is averaged over.
+  CHECK(RefusedKey(Fig5With("covariance: \\[\\[10, 0\\], \\[0, 10\\]\\]",
+                            "covariance: [[1e-20, 0], [0, 10]]") +
+                   "coverage:\n  cell_size: 1\n") == "target.initial_position.covariance");
+  // Hulls Box2D cannot resolve.
+  CHECK(RefusedKey(Fig5With("hull_radius: 0.5", "hull_radius: 0.001")) == "sensors[0].hull_radius");
+}
+
+TEST_CASE("resources: the marginal-table estimate bounds the real table", "[resources]") {
+  // paper_fig4's target (Table I) at 50 uniform times: real bytes <= estimate <= 10 x real.
+  const auto scenario = trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                                          "/scenarios/paper_fig4.yaml");
+  const auto model = trackcover::sim::CoverageModel::Build(scenario);
+  std::vector<double> times;
+  for (int k = 1; k <= 50; ++k) times.push_back(scenario.t0 + k * (scenario.tf - scenario.t0) / 50);
+  const trackcover::sim::FastCoverage fast(model, times, 2);
+  const double real = static_cast<double>(fast.MemoryBytes());
+  const double estimate = trackcover::sim::EstimateResources(scenario, 1, 50).marginal_bytes;
+  CHECK(estimate >= real);
+  CHECK(estimate <= 10.0 * real);
+}

@@ -12,6 +12,7 @@ add_executable(trackcover
   montecarlo_plots.cpp
   cmd_plan.cpp
   render_cli.cpp
+  staged_directory.cpp
   heatmap.cpp
   cmd_figure.cpp
   cmd_coverage.cpp

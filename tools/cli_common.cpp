@@ -1,7 +1,10 @@
 #include "cli_common.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 
+#include "trackcover/sim/resources.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
 namespace trackcover::tools {
@@ -35,16 +38,72 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& path,
   return scenario;
 }
 
-void PrepareOutputDirectory(const std::filesystem::path& dir, bool force) {
+void CheckWritableParent(const std::filesystem::path& path, const std::string& option) {
   namespace fs = std::filesystem;
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir)) throw UsageError("--out " + dir.string() + " is not a directory");
-    if (!fs::is_empty(dir) && !force) {
-      throw UsageError("output directory " + dir.string() +
-                       " already holds files (another run's?); choose a new one or pass --force");
-    }
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
+                     " does not exist");
   }
-  fs::create_directories(dir);
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
+                     " is not writable");
+  }
+}
+
+void CheckCreatableDirectory(const std::filesystem::path& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  // Directories are made with their parents: the nearest existing ancestor must be a writable
+  // directory.
+  fs::path existing = fs::absolute(dir);
+  std::error_code ec;
+  while (!fs::exists(existing, ec) && existing.has_parent_path() &&
+         existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, ec)) {
+    throw UsageError(option + " " + dir.string() + ": " + existing.string() +
+                     " is not a directory");
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError(option + " " + dir.string() + ": " + existing.string() + " is not writable");
+  }
+}
+
+void CheckOutputDirectory(const std::filesystem::path& dir, bool force, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    CheckCreatableDirectory(dir, option);
+    return;
+  }
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(option + " " + dir.string() + " is not a directory");
+  if (!fs::is_empty(dir, ec) && !force) {
+    throw UsageError(option + " directory " + dir.string() +
+                     " already holds files (another run's?); choose a new one or pass --force");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError(option + " directory " + dir.string() + " is not writable");
+  }
+}
+
+void PrepareOutputDirectory(const std::filesystem::path& dir, bool force,
+                            const std::string& option) {
+  CheckOutputDirectory(dir, force, option);
+  std::filesystem::create_directories(dir);
+}
+
+void CheckMissionTargets(const sim::Scenario& scenario, double targets, const std::string& option) {
+  const sim::ResourceEstimate r = sim::EstimateResources(scenario, targets);
+  if (!(r.mission_bytes + r.belief_bytes <= sim::limits::kMemoryBytes)) {
+    throw UsageError(option + " " + sim::DescribeCount(targets) + ": a mission record of " +
+                     std::to_string(scenario.NumSteps()) + " steps x " +
+                     sim::DescribeCount(targets) + " target tracks needs about " +
+                     sim::DescribeBytes(r.mission_bytes) + ", more than the limit of " +
+                     sim::DescribeBytes(sim::limits::kMemoryBytes) + ": use fewer");
+  }
 }
 
 }  // namespace trackcover::tools

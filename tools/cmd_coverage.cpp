@@ -10,6 +10,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
 namespace trackcover::tools {
@@ -32,8 +33,10 @@ Eigen::Vector2d ParsePoint(const std::string& text) {
           ParseNumber(text.substr(comma + 1), "--at Y")};
 }
 
-// Shortest text that reads back as the same double.
-std::string Json(double x) {
+// Shortest text that reads back as the same double ("-0" kept, unlike sim::FormatNumber, so the
+// output stays as it was); a NaN or infinity throws OutputError naming `key`.
+std::string Json(double x, const char* key = "") {
+  if (!std::isfinite(x)) sim::FormatNumber(x, std::string("stdout: key '") + key + "'");
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, result.ptr);
@@ -81,8 +84,8 @@ void AddCoverageCommand(CLI::App& app) {
     } else {
       p = model.ExactPd(t, s, r, &grad);
     }
-    std::printf("{\"p\": %s, \"grad\": [%s, %s]}\n", Json(p).c_str(), Json(grad.x()).c_str(),
-                Json(grad.y()).c_str());
+    std::printf("{\"p\": %s, \"grad\": [%s, %s]}\n", Json(p, "p").c_str(),
+                Json(grad.x(), "grad").c_str(), Json(grad.y(), "grad").c_str());
   });
 }
 

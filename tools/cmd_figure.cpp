@@ -55,11 +55,7 @@ void AddFigureCommand(CLI::App& app) {
             ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name +
                                               "_seed" + std::to_string(scenario.seed) + "_figures")
             : std::filesystem::path(options->out);
-    if (std::filesystem::exists(out)) {
-      if (!options->force) PrepareOutputDirectory(out, false);
-    } else {
-      CheckCreatableDirectory(out, "--out");
-    }
+    CheckOutputDirectory(out, options->force, "--out");
     try {
       render::CheckFontAvailable();
     } catch (const render::MissingDependencyError& e) {

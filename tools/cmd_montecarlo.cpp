@@ -21,6 +21,7 @@
 #include "trackcover/planners/montecarlo_journal.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/output_files.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::tools {
 namespace {
@@ -34,6 +35,17 @@ constexpr const char* kJournal = "journal.tcmj";
 constexpr const char* kOutputs[] = {"pd_vs_time.csv", "per_condition.csv", "summary.json",
                                     "report.md",      "fig8.png",          "fig7.png"};
 constexpr const char* kPlotFiles[] = {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"};
+
+// Sampled track positions of one run, conditions x planners x M x (K + 1): each is drawn and
+// tested against every FoV, ~20 ns on this machine, so 10^11 is about half an hour per core.
+constexpr double kMaxTrackSteps = 1e11;
+// Plans of one run, conditions x planners: vim takes seconds per plan on paper_fig5, so 10^5
+// is days even when most planners are cheap.
+constexpr double kMaxPlans = 1e5;
+// Bytes per planner, condition and step of the outcomes kept for the outputs (counts and P_d
+// sums), and per sampled track and step of one worker's track table.
+constexpr double kOutcomeStepBytes = 40;
+constexpr double kTrackStepBytes = 16;
 
 struct Options {
   std::string file;
@@ -272,6 +284,44 @@ void WriteOutputs(const Options& options, const fs::path& out, const sim::Scenar
   std::printf("montecarlo -> %s\n", out.c_str());
 }
 
+// Refuses up front a run that would need more time or memory than the machine has.
+void CheckMonteCarloSize(const sim::Scenario& scenario, const planners::JournalHeader& header,
+                         int threads) {
+  const double conditions = static_cast<double>(header.conditions.size());
+  const double planners = static_cast<double>(header.spec.planners.size());
+  const double targets = header.spec.num_targets;
+  const double steps = scenario.NumSteps();
+  const double workers = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  if (conditions * planners > kMaxPlans) {
+    throw UsageError("--initial-conditions: " + sim::DescribeCount(conditions) + " conditions x " +
+                     sim::DescribeCount(planners) +
+                     " planners = " + sim::DescribeCount(conditions * planners) +
+                     " plans, more than the limit of " + sim::DescribeCount(kMaxPlans) +
+                     ": use fewer conditions (or --conditions to split the run)");
+  }
+  const double track_steps = conditions * planners * targets * (steps + 1);
+  if (track_steps > kMaxTrackSteps) {
+    throw UsageError("--targets: " + sim::DescribeCount(conditions) + " conditions x " +
+                     sim::DescribeCount(planners) + " planners x " + sim::DescribeCount(targets) +
+                     " targets x " + sim::DescribeCount(steps + 1) +
+                     " steps = " + sim::DescribeCount(track_steps) +
+                     " sampled track positions, more than the limit of " +
+                     sim::DescribeCount(kMaxTrackSteps) +
+                     ": use fewer --targets or --initial-conditions");
+  }
+  const double bytes = workers * (steps + 1) * targets * kTrackStepBytes +
+                       conditions * planners * steps * kOutcomeStepBytes;
+  if (bytes > sim::limits::kMemoryBytes) {
+    throw UsageError("--targets: " + sim::DescribeCount(workers) + " workers x " +
+                     sim::DescribeCount(targets) + " tracks x " + sim::DescribeCount(steps + 1) +
+                     " steps, and the outcomes of " + sim::DescribeCount(conditions * planners) +
+                     " plans, need about " + sim::DescribeBytes(bytes) +
+                     ", more than the limit of " + sim::DescribeBytes(sim::limits::kMemoryBytes) +
+                     ": use fewer --targets, --threads or --initial-conditions");
+  }
+  sim::CheckMarginalTable(scenario, scenario.NumSteps(), threads);
+}
+
 void RunMonteCarlo(const Options& options) {
   const auto run_start = Clock::now();
   if (options.resume && options.force) {
@@ -291,12 +341,10 @@ void RunMonteCarlo(const Options& options) {
   header.spec.base_seed = scenario.seed;
   header.conditions = ParseConditions(options.subset, options.conditions);
   header.num_steps = scenario.NumSteps();
-  for (const std::string& name : header.spec.planners) {  // bad parameters exit 2 up front
-    const planners::PlannerEntry* entry = registry.Find(name);
-    planners::ValidateParams(
-        name, entry->params,
-        planners::ConditionScenario(scenario, name, scenario.seed).planner.params);
+  for (const std::string& name : header.spec.planners) {  // bad parameters, sizes exit 2 up front
+    registry.Validate(planners::ConditionScenario(scenario, name, scenario.seed));
   }
+  CheckMonteCarloSize(scenario, header, options.threads);
   if (!options.no_plots) CheckGnuplotAvailable();
   const fs::path out = options.out.empty() ? fs::path("out") / (scenario.name + "_montecarlo")
                                            : fs::path(options.out);

@@ -56,7 +56,7 @@ void AddPlanCommand(CLI::App& app) {
                                    ("plan_" + scenario.name + "_" + scenario.planner.name +
                                     "_seed" + std::to_string(scenario.seed))
                              : std::filesystem::path(options->out);
-    if (std::filesystem::exists(out) && !options->force) PrepareOutputDirectory(out, false);
+    CheckOutputDirectory(out, options->force, "--out");
 
     const auto start = std::chrono::steady_clock::now();
     const planners::PlanningContext context(scenario, options->threads);

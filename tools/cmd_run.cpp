@@ -45,7 +45,8 @@ void AddRunCommand(CLI::App& app) {
     if (!options->video.Wanted() && (cmd->count("--fps") > 0 || cmd->count("--size") > 0)) {
       throw UsageError("--fps and --size need --video or --frames");
     }
-    CheckVideoRequest(options->video);  // bad render options exit 2 before the mission
+    CheckVideoRequest(options->video, scenario);  // bad render options exit 2 before the mission
+    CheckMissionTargets(scenario, options->targets, "--targets");
     const planners::PlannerRegistry registry = planners::BuiltinPlanners();
     const planners::PlanningContext context(scenario);
     std::unique_ptr<sim::Planner> planner = registry.Create(context);
@@ -56,7 +57,7 @@ void AddRunCommand(CLI::App& app) {
             : std::filesystem::path(options->out);
     // Refuse a non-empty directory before the mission, but create it only once there is a
     // complete record to write: a rejected or failed run leaves nothing behind.
-    if (std::filesystem::exists(out) && !options->force) PrepareOutputDirectory(out, false);
+    CheckOutputDirectory(out, options->force, "--out");
 
     sim::MissionOptions mission_options;
     mission_options.num_targets = options->targets;

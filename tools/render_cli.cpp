@@ -1,7 +1,5 @@
 #include "render_cli.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "progress.hpp"
+#include "staged_directory.hpp"
 #include "trackcover/render/allocator_tuning.hpp"
 #include "trackcover/render/frame_scene.hpp"
 #include "trackcover/render/frame_state.hpp"
@@ -16,6 +15,8 @@
 #include "trackcover/render/offscreen_renderer.hpp"
 #include "trackcover/render/png_writer.hpp"
 #include "trackcover/render/video_encoder.hpp"
+#include "trackcover/sim/output_files.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::tools {
 
@@ -42,43 +43,42 @@ FrameSize ParseFrameSize(const std::string& text, bool even) {
   return size;
 }
 
-void CheckWritableParent(const fs::path& path, const std::string& option) {
-  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
-                     " does not exist");
-  }
-  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
-                     " is not writable");
-  }
-}
+namespace {
 
-void CheckCreatableDirectory(const fs::path& dir, const std::string& option) {
-  // Directories are made with their parents (as --out is): the nearest existing ancestor
-  // must be a writable directory.
-  fs::path existing = fs::absolute(dir);
-  std::error_code ec;
-  while (!fs::exists(existing, ec) && existing.has_parent_path() &&
-         existing != existing.parent_path()) {
-    existing = existing.parent_path();
-  }
-  if (!fs::is_directory(existing, ec)) {
-    throw UsageError(option + " " + dir.string() + ": " + existing.string() +
-                     " is not a directory");
-  }
-  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(option + " " + dir.string() + ": " + existing.string() + " is not writable");
-  }
-}
+// Rendering work: frames x pixels. One 1280x720 frame takes ~5.8 ms to draw and encode here
+// (docs/render.md), so 10^12 pixels (~1.1e6 such frames) is about 1.7 h.
+constexpr double kMaxRenderPixels = 1e12;
+// PNG frames written by --frames: ~0.1-0.3 MB each at 1280x720, so 10^5 is tens of GB.
+constexpr double kMaxPngFrames = 1e5;
 
-void CheckVideoRequest(const VideoRequest& request) {
+}  // namespace
+
+void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario) {
   if (!request.Wanted()) return;
   if (!(request.fps > 0) || !std::isfinite(request.fps) || request.fps > 1000) {
     throw UsageError("--fps must be within (0, 1000], got " + std::to_string(request.fps));
   }
-  ParseFrameSize(request.size, !request.video.empty());
+  const FrameSize size = ParseFrameSize(request.size, !request.video.empty());
+  // The frame count FrameSteps gives, computed without building the list.
+  const double frames = std::floor((scenario.tf - scenario.t0) * request.fps + 1e-9);
+  const std::string horizon = sim::FormatNumber(scenario.tf - scenario.t0);
+  if (frames < 1) {
+    throw UsageError("--fps " + sim::FormatNumber(request.fps) + " gives no frame over the " +
+                     horizon + " s horizon: raise --fps to at least " +
+                     sim::FormatNumber(1.0 / (scenario.tf - scenario.t0)));
+  }
+  if (frames * size.width * size.height > kMaxRenderPixels) {
+    throw UsageError("--fps " + sim::FormatNumber(request.fps) + " and --size " + request.size +
+                     " give " + sim::DescribeCount(frames) + " frames over the " + horizon +
+                     " s horizon, " + sim::DescribeCount(frames * size.width * size.height) +
+                     " pixels to draw, more than the limit of " +
+                     sim::DescribeCount(kMaxRenderPixels) + ": lower --fps or --size");
+  }
+  if (!request.frames.empty() && frames > kMaxPngFrames) {
+    throw UsageError("--frames: --fps " + sim::FormatNumber(request.fps) + " gives " +
+                     sim::DescribeCount(frames) + " PNG files, more than the limit of " +
+                     sim::DescribeCount(kMaxPngFrames) + ": lower --fps");
+  }
   if (!request.video.empty()) {
     const fs::path video(request.video);
     if (fs::is_directory(video)) throw UsageError("--video " + request.video + " is a directory");
@@ -93,22 +93,7 @@ void CheckVideoRequest(const VideoRequest& request) {
       throw UsageError(e.what());
     }
   }
-  if (!request.frames.empty()) {
-    const fs::path dir(request.frames);
-    if (fs::exists(dir)) {
-      if (!fs::is_directory(dir)) throw UsageError("--frames " + request.frames + " is a file");
-      if (!fs::is_empty(dir) && !request.force) {
-        throw UsageError("--frames directory " + request.frames +
-                         " already holds files (another run's?); choose a new one or pass "
-                         "--force");
-      }
-      if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-        throw UsageError("--frames directory " + request.frames + " is not writable");
-      }
-    } else {
-      CheckCreatableDirectory(dir, "--frames");
-    }
-  }
+  if (!request.frames.empty()) CheckOutputDirectory(request.frames, request.force, "--frames");
   try {
     render::CheckFontAvailable();
   } catch (const render::MissingDependencyError& e) {
@@ -136,7 +121,11 @@ void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord&
     options.fps = request.fps;
     encoder.emplace(request.video, options);
   }
-  if (!request.frames.empty()) PrepareOutputDirectory(request.frames, request.force);
+  std::optional<StagedDirectory> frames;
+  if (!request.frames.empty()) {
+    CheckOutputDirectory(request.frames, request.force, "--frames");
+    frames.emplace(request.frames);
+  }
 
   const std::vector<int> steps =
       render::FrameSteps(scenario.t0, scenario.tf, scenario.time_step, request.fps);
@@ -155,14 +144,15 @@ void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord&
     const render::Image& image =
         renderer.Render(render::BuildFrameScene(state, size.width, size.height));
     if (encoder) encoder->AddFrame(image);
-    if (!request.frames.empty()) {
+    if (frames) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06zu.png", f + 1);
-      render::WritePng(fs::path(request.frames) / name, image);
+      render::WritePng(frames->path() / name, image);
     }
     progress.Update(static_cast<long>(f + 1), static_cast<long>(steps.size()));
   }
   if (encoder) encoder->Finish();
+  if (frames) frames->Publish("frame_");
 }
 
 }  // namespace trackcover::tools

@@ -33,19 +33,15 @@ struct VideoRequest {
   bool Wanted() const { return !video.empty() || !frames.empty(); }
 };
 
-// Throws UsageError for bad values, an unwritable destination, an existing output (without
-// force), a missing ffmpeg (naming its package) or a missing font. Touches nothing.
-void CheckVideoRequest(const VideoRequest& request);
+// Throws UsageError for bad values, too many frames for the scenario's horizon (the limits
+// below), an unwritable destination, an existing output (without force), a missing ffmpeg
+// (naming its package) or a missing font. Touches nothing.
+void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario);
 
 // Renders frames f = 1..N at t = T0 + f / fps (render::FrameSteps), with the planner's
 // intended paths and, if `density` is set, the pdf heat map. Shows progress on a terminal.
 void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord& record,
                         const sim::Planner& planner, const VideoRequest& request,
                         const DensitySource& density);
-
-// Fails with UsageError unless `path`'s directory exists and is writable (a file to write).
-void CheckWritableParent(const std::filesystem::path& path, const std::string& option);
-// Fails with UsageError unless `dir` could be made with its parents (a directory to make).
-void CheckCreatableDirectory(const std::filesystem::path& dir, const std::string& option);
 
 }  // namespace trackcover::tools

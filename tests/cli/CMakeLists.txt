@@ -39,3 +39,13 @@ if(TRACKCOVER_HAVE_MPI AND MPIEXEC_EXECUTABLE)
                    ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_mpi ${MPIEXEC_EXECUTABLE})
   set_tests_properties(cli.montecarlo_mpi PROPERTIES TIMEOUT 300)
 endif()
+# Hardening (docs/hardening.md): numerical edges, resource limits, output safety.
+add_test(NAME cli.edge_cases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edge_cases.sh $<TARGET_FILE:trackcover>
+                 ${CMAKE_CURRENT_BINARY_DIR}/edge_cases)
+foreach(hardening_test resource_limits output_safety)
+  add_test(NAME cli.${hardening_test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${hardening_test}.sh $<TARGET_FILE:trackcover>
+                   ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/${hardening_test})
+endforeach()

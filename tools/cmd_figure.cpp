@@ -56,11 +56,7 @@ void AddFigureCommand(CLI::App& app) {
             ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name +
                                               "_seed" + std::to_string(scenario.seed) + "_figures")
             : std::filesystem::path(options->out);
-    if (std::filesystem::exists(out)) {
-      if (!options->force) PrepareOutputDirectory(out, false);
-    } else {
-      CheckCreatableDirectory(out, "--out");
-    }
+    CheckOutputDirectory(out, options->force, "--out");
     try {
       render::CheckFontAvailable();
     } catch (const render::MissingDependencyError& e) {
@@ -84,7 +80,7 @@ void AddFigureCommand(CLI::App& app) {
     for (double q : {0.25, 0.5, 0.75, 1.0}) {
       const int k = render::StepAtFraction(scenario.t0, scenario.tf, scenario.time_step, q);
       instants += std::to_string(panels.size() + 1) + "," + std::to_string(k) + "," +
-                  sim::FormatNumber(record.times.at(k)) + "\n";
+                  sim::FormatNumber(record.times.at(k), "panels.csv time") + "\n";
       render::FrameExtras extras;
       extras.density = heatmap.At(record.times.at(k));
       panels.push_back(render::MakeFrameState(scenario, record, k, std::move(extras)));
@@ -103,10 +99,13 @@ void AddFigureCommand(CLI::App& app) {
       positions.emplace_back();
       for (const Eigen::VectorXd& state : row) positions.back().push_back(state.head<2>());
     }
-    const std::string trajectories_csv =
-        sim::PerStepTableCsv("step,time,vehicle,x,y", record.times, positions);
-    const std::string controls_csv =
-        sim::PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
+    // Built before anything is written: a non-finite value writes nothing.
+    const std::string trajectories_csv = sim::BuildOutput(out / "trajectories.csv", [&] {
+      return sim::PerStepTableCsv("step,time,vehicle,x,y", record.times, positions);
+    });
+    const std::string controls_csv = sim::BuildOutput(out / "controls.csv", [&] {
+      return sim::PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
+    });
     PrepareOutputDirectory(out, options->force);
     sim::WriteFileAtomically(out / "trajectories.csv", trajectories_csv);
     sim::WriteFileAtomically(out / "panels.csv", instants);

@@ -1,3 +1,12 @@
+# The command-line grammar alone (command_line.hpp): CLI11 and the options structs, no
+# library of ours, so the CLI fuzz target (tests/fuzz) links just this.
+add_library(trackcover_command_line STATIC command_line.cpp)
+target_include_directories(trackcover_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trackcover_command_line PUBLIC CLI11::CLI11 PRIVATE trackcover_warnings)
+if(TRACKCOVER_FUZZ)
+  return()  # the fuzz-only build needs nothing else from here
+endif()
+
 # tools: the `trackcover` executable, a thin CLI over the libraries.
 add_executable(trackcover
   main.cpp
@@ -16,8 +25,8 @@ add_executable(trackcover
   cmd_figure.cpp
   cmd_coverage.cpp
 )
-target_link_libraries(trackcover PRIVATE trackcover::sim trackcover::planners trackcover::render
-                                         CLI11::CLI11
+target_link_libraries(trackcover PRIVATE trackcover_command_line trackcover::sim
+                                         trackcover::planners trackcover::render
                                          trackcover_warnings)
 
 # Monte-Carlo across processes (tools/montecarlo_mpi.hpp): built when Open MPI is present; the

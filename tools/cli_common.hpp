@@ -1,13 +1,11 @@
 #pragma once
 // Small pieces the subcommands share: bad-usage errors, scenario loading with overrides, and
 // the output-directory policy.
-#include <cstdint>
 #include <filesystem>
-#include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "command_line.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 namespace trackcover::tools {
@@ -16,12 +14,6 @@ namespace trackcover::tools {
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct ScenarioOverrides {
-  std::optional<std::uint64_t> seed;
-  std::optional<std::string> planner;
-  std::vector<std::string> params;  // KEY=VALUE, applied after the planner override
 };
 
 sim::Scenario LoadScenarioWithOverrides(const std::string& path,

@@ -41,49 +41,29 @@ std::string Json(double x) {
 
 }  // namespace
 
-void AddCoverageCommand(CLI::App& app) {
-  struct Options {
-    std::string file;
-    std::string time;
-    std::string at;
-    std::string radius;
-    bool exact = false;
-    bool fast = false;
-  };
-  auto options = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "coverage", "Print P_d and dP_d/ds of one sensor disk as JSON (eq. 14 of the paper)");
-  cmd->add_option("FILE", options->file, "scenario YAML file (its target model and grid)")
-      ->required();
-  cmd->add_option("--time", options->time, "time T in [T0, Tf] (s)")->required()->type_name("T");
-  cmd->add_option("--at", options->at, "sensor position (m)")->required()->type_name("X,Y");
-  cmd->add_option("--radius", options->radius, "sensor radius (m)")->required()->type_name("R");
-  auto* exact = cmd->add_flag("--exact", options->exact, "the cone-integral reference (default)");
-  cmd->add_flag("--fast", options->fast, "the fast path the planners use")->excludes(exact);
-  cmd->callback([options] {
-    const double t = ParseNumber(options->time, "--time");
-    const Eigen::Vector2d s = ParsePoint(options->at);
-    const double r = ParseNumber(options->radius, "--radius");
-    if (!(r > 0.0)) throw UsageError("--radius must be positive, got " + options->radius);
-    const sim::Scenario scenario = sim::LoadScenarioFile(options->file);
-    const double t0 = scenario.target.intervals.front().start;
-    const double tf = scenario.target.intervals.back().end;
-    if (!(t >= t0 && t <= tf)) {
-      throw UsageError("--time " + options->time + " is outside the target model's [" + Json(t0) +
-                       ", " + Json(tf) + "] s");
-    }
-    const sim::CoverageModel model = sim::CoverageModel::Build(scenario);
-    Eigen::Vector2d grad = Eigen::Vector2d::Zero();
-    double p = 0.0;
-    if (options->fast) {
-      const sim::FastCoverage fast(model, {t});
-      p = fast.Pd(0, s, r, &grad);
-    } else {
-      p = model.ExactPd(t, s, r, &grad);
-    }
-    std::printf("{\"p\": %s, \"grad\": [%s, %s]}\n", Json(p).c_str(), Json(grad.x()).c_str(),
-                Json(grad.y()).c_str());
-  });
+void RunCommand(const CoverageOptions& options) {
+  const double t = ParseNumber(options.time, "--time");
+  const Eigen::Vector2d s = ParsePoint(options.at);
+  const double r = ParseNumber(options.radius, "--radius");
+  if (!(r > 0.0)) throw UsageError("--radius must be positive, got " + options.radius);
+  const sim::Scenario scenario = sim::LoadScenarioFile(options.file);
+  const double t0 = scenario.target.intervals.front().start;
+  const double tf = scenario.target.intervals.back().end;
+  if (!(t >= t0 && t <= tf)) {
+    throw UsageError("--time " + options.time + " is outside the target model's [" + Json(t0) +
+                     ", " + Json(tf) + "] s");
+  }
+  const sim::CoverageModel model = sim::CoverageModel::Build(scenario);
+  Eigen::Vector2d grad = Eigen::Vector2d::Zero();
+  double p = 0.0;
+  if (options.fast) {
+    const sim::FastCoverage fast(model, {t});
+    p = fast.Pd(0, s, r, &grad);
+  } else {
+    p = model.ExactPd(t, s, r, &grad);
+  }
+  std::printf("{\"p\": %s, \"grad\": [%s, %s]}\n", Json(p).c_str(), Json(grad.x()).c_str(),
+              Json(grad.y()).c_str());
 }
 
 }  // namespace trackcover::tools

@@ -19,98 +19,72 @@
 
 namespace trackcover::tools {
 
-void AddFigureCommand(CLI::App& app) {
-  struct Options {
-    std::string file;
-    ScenarioOverrides overrides;
-    std::string out;
-    int sensor = 0;
-    int width = 2400;
-    bool force = false;
-  };
-  auto options = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "figure", "Fly one mission and draw the paper's Fig. 4/5 and Fig. 6 style stills (PNG)");
-  cmd->add_option("FILE", options->file, "scenario YAML file")->required();
-  cmd->add_option("--planner", options->overrides.planner, "planner name (overrides the file)");
-  cmd->add_option("--param", options->overrides.params,
-                  "planner parameter KEY=VALUE (repeatable; overrides the file)");
-  cmd->add_option("--seed", options->overrides.seed,
-                  "seed of initial positions, target track and planner randomness");
-  cmd->add_option("--out", options->out,
-                  "output directory (default out/<scenario>_<planner>_seed<S>_figures)");
-  cmd->add_option("--sensor", options->sensor, "sensor whose controls controls.png shows (0)");
-  cmd->add_option("--width", options->width, "width of trajectories.png in pixels (2400)")
-      ->check(CLI::Range(800, 8192));
-  cmd->add_flag("--force", options->force, "allow an output directory that already holds files");
-  cmd->callback([options] {
-    const sim::Scenario scenario = LoadScenarioWithOverrides(options->file, options->overrides);
-    if (options->sensor < 0 || options->sensor >= scenario.NumSensors()) {
-      throw UsageError("--sensor " + std::to_string(options->sensor) + ": the scenario has " +
-                       std::to_string(scenario.NumSensors()) + " sensors (0.." +
-                       std::to_string(scenario.NumSensors() - 1) + ")");
-    }
-    const std::filesystem::path out =
-        options->out.empty()
-            ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name +
-                                              "_seed" + std::to_string(scenario.seed) + "_figures")
-            : std::filesystem::path(options->out);
-    if (std::filesystem::exists(out)) {
-      if (!options->force) PrepareOutputDirectory(out, false);
-    } else {
-      CheckCreatableDirectory(out, "--out");
-    }
-    try {
-      render::CheckFontAvailable();
-    } catch (const render::MissingDependencyError& e) {
-      throw UsageError(e.what());
-    }
-    const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-    const planners::PlanningContext context(scenario);
-    std::unique_ptr<sim::Planner> planner = registry.Create(context);
+void RunCommand(const FigureOptions& options) {
+  const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
+  if (options.sensor < 0 || options.sensor >= scenario.NumSensors()) {
+    throw UsageError("--sensor " + std::to_string(options.sensor) + ": the scenario has " +
+                     std::to_string(scenario.NumSensors()) + " sensors (0.." +
+                     std::to_string(scenario.NumSensors() - 1) + ")");
+  }
+  const std::filesystem::path out =
+      options.out.empty()
+          ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name + "_seed" +
+                                            std::to_string(scenario.seed) + "_figures")
+          : std::filesystem::path(options.out);
+  if (std::filesystem::exists(out)) {
+    if (!options.force) PrepareOutputDirectory(out, false);
+  } else {
+    CheckCreatableDirectory(out, "--out");
+  }
+  try {
+    render::CheckFontAvailable();
+  } catch (const render::MissingDependencyError& e) {
+    throw UsageError(e.what());
+  }
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::PlanningContext context(scenario);
+  std::unique_ptr<sim::Planner> planner = registry.Create(context);
 
-    sim::MissionOptions mission_options;
-    ProgressBar progress("figure " + scenario.name + " / " + scenario.planner.name);
-    mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
-    const sim::MissionRecord record =
-        sim::RunMission(scenario, *planner, scenario.seed, mission_options);
+  sim::MissionOptions mission_options;
+  ProgressBar progress("figure " + scenario.name + " / " + scenario.planner.name);
+  mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
+  const sim::MissionRecord record =
+      sim::RunMission(scenario, *planner, scenario.seed, mission_options);
 
-    // Fig. 4/5: four instants; the pdf of each, no planned paths (the trails are the point),
-    // the sensor of controls.png ringed.
-    const Heatmap heatmap(context.Coverage());
-    std::vector<render::FrameState> panels;
-    for (double q : {0.25, 0.5, 0.75, 1.0}) {
-      const int k = render::StepAtFraction(scenario.t0, scenario.tf, scenario.time_step, q);
-      render::FrameExtras extras;
-      extras.density = heatmap.At(record.times.at(k));
-      panels.push_back(render::MakeFrameState(scenario, record, k, std::move(extras)));
-      panels.back().vehicles.at(options->sensor).highlighted = true;  // Fig. 5's red arrow
-    }
-    render::TuneAllocatorForRendering();
-    const int width = options->width + options->width % 2;
-    const int height = render::SuggestedTrajectoriesHeight(width, static_cast<int>(panels.size()),
-                                                           scenario.region);
-    const std::string who = scenario.name + "  \xc2\xb7  planner " + record.planner +
-                            "  \xc2\xb7  seed " + std::to_string(scenario.seed);
-    PrepareOutputDirectory(out, options->force);
-    {
-      render::OffscreenRenderer renderer(width, height);
-      const render::Scene scene = render::BuildTrajectoriesFigure(
-          panels, who + ":  sensor trajectories, FoVs and the target pdf", width, height);
-      render::WritePng(out / "trajectories.png", renderer.Render(scene),
-                       render::PngOptions::Small());
-    }
-    {
-      const int w = 1400, h = 800;
-      render::OffscreenRenderer renderer(w, h);
-      const render::Scene scene = render::BuildControlsFigure(
-          render::ControlHistoryOf(record, options->sensor),
-          who + ":  control histories of sensor " + std::to_string(options->sensor), w, h);
-      render::WritePng(out / "controls.png", renderer.Render(scene), render::PngOptions::Small());
-    }
-    std::printf("%s: trajectories.png (%dx%d), controls.png (sensor %d) -> %s\n",
-                record.planner.c_str(), width, height, options->sensor, out.c_str());
-  });
+  // Fig. 4/5: four instants; the pdf of each, no planned paths (the trails are the point),
+  // the sensor of controls.png ringed.
+  const Heatmap heatmap(context.Coverage());
+  std::vector<render::FrameState> panels;
+  for (double q : {0.25, 0.5, 0.75, 1.0}) {
+    const int k = render::StepAtFraction(scenario.t0, scenario.tf, scenario.time_step, q);
+    render::FrameExtras extras;
+    extras.density = heatmap.At(record.times.at(k));
+    panels.push_back(render::MakeFrameState(scenario, record, k, std::move(extras)));
+    panels.back().vehicles.at(options.sensor).highlighted = true;  // Fig. 5's red arrow
+  }
+  render::TuneAllocatorForRendering();
+  const int width = options.width + options.width % 2;
+  const int height =
+      render::SuggestedTrajectoriesHeight(width, static_cast<int>(panels.size()), scenario.region);
+  const std::string who = scenario.name + "  \xc2\xb7  planner " + record.planner +
+                          "  \xc2\xb7  seed " + std::to_string(scenario.seed);
+  PrepareOutputDirectory(out, options.force);
+  {
+    render::OffscreenRenderer renderer(width, height);
+    const render::Scene scene = render::BuildTrajectoriesFigure(
+        panels, who + ":  sensor trajectories, FoVs and the target pdf", width, height);
+    render::WritePng(out / "trajectories.png", renderer.Render(scene), render::PngOptions::Small());
+  }
+  {
+    const int w = 1400, h = 800;
+    render::OffscreenRenderer renderer(w, h);
+    const render::Scene scene = render::BuildControlsFigure(
+        render::ControlHistoryOf(record, options.sensor),
+        who + ":  control histories of sensor " + std::to_string(options.sensor), w, h);
+    render::WritePng(out / "controls.png", renderer.Render(scene), render::PngOptions::Small());
+  }
+  std::printf("%s: trajectories.png (%dx%d), controls.png (sensor %d) -> %s\n",
+              record.planner.c_str(), width, height, options.sensor, out.c_str());
 }
 
 }  // namespace trackcover::tools

@@ -35,20 +35,6 @@ constexpr const char* kOutputs[] = {"pd_vs_time.csv", "per_condition.csv", "summ
                                     "report.md",      "fig8.png",          "fig7.png"};
 constexpr const char* kPlotFiles[] = {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"};
 
-struct Options {
-  std::string file;
-  std::string planners = "all";
-  int conditions = 100;
-  int targets = 1000;
-  std::optional<std::uint64_t> seed;
-  std::string subset;
-  int threads = 0;
-  std::string out;
-  bool resume = false;
-  bool force = false;
-  bool no_plots = false;
-};
-
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -119,12 +105,17 @@ std::string ReadBytes(const std::string& path) {
 }
 
 std::string JoinInts(const std::vector<int>& values) {
+  // Appends only: GCC 12 at -O3 gives a false -Wrestrict on `"," + std::to_string(v)`.
   std::string out;
-  for (int v : values) out += (out.empty() ? "" : ",") + std::to_string(v);
+  for (int v : values) {
+    if (!out.empty()) out += ',';
+    out += std::to_string(v);
+  }
   return out;
 }
 
-std::string CanonicalCommand(const Options& options, const planners::JournalHeader& header) {
+std::string CanonicalCommand(const MonteCarloOptions& options,
+                             const planners::JournalHeader& header) {
   std::string planners;
   for (const std::string& p : header.spec.planners) planners += (planners.empty() ? "" : ",") + p;
   std::string command = "trackcover montecarlo " + options.file + " --planners " + planners +
@@ -166,7 +157,7 @@ struct RootSetup {
   std::size_t already = 0;
 };
 
-RootSetup PrepareRoot(const Options& options, const fs::path& out,
+RootSetup PrepareRoot(const MonteCarloOptions& options, const fs::path& out,
                       const planners::JournalHeader& header) {
   RootSetup setup;
   const fs::path journal = out / kJournal;
@@ -208,9 +199,10 @@ RootSetup PrepareRoot(const Options& options, const fs::path& out,
 }
 
 // Regenerates every output from the journal alone, in condition order.
-void WriteOutputs(const Options& options, const fs::path& out, const sim::Scenario& scenario,
-                  const planners::JournalHeader& header, MonteCarloTiming timing,
-                  Clock::time_point run_start, Clock::time_point output_start) {
+void WriteOutputs(const MonteCarloOptions& options, const fs::path& out,
+                  const sim::Scenario& scenario, const planners::JournalHeader& header,
+                  MonteCarloTiming timing, Clock::time_point run_start,
+                  Clock::time_point output_start) {
   planners::JournalContents contents = planners::ReadJournal(out / kJournal);
   std::vector<planners::ConditionOutcome>& outcomes = contents.conditions;
   std::sort(outcomes.begin(), outcomes.end(),
@@ -256,11 +248,8 @@ void WriteOutputs(const Options& options, const fs::path& out, const sim::Scenar
   std::printf("montecarlo -> %s\n", out.c_str());
 }
 
-void RunMonteCarlo(const Options& options) {
+void RunMonteCarlo(const MonteCarloOptions& options) {
   const auto run_start = Clock::now();
-  if (options.resume && options.force) {
-    throw UsageError("--resume continues a run and --force starts one over: pick one");
-  }
   ScenarioOverrides overrides;
   overrides.seed = options.seed;
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, overrides);
@@ -382,37 +371,8 @@ void RunMonteCarlo(const Options& options) {
 
 }  // namespace
 
-void AddMonteCarloCommand(CLI::App& app) {
-  auto options = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "montecarlo",
-      "Section V's evaluation: every planner from N random initial conditions against M "
-      "sampled target tracks (under mpirun the conditions are split over the ranks)");
-  cmd->add_option("FILE", options->file, "scenario YAML file")->required();
-  cmd->add_option("--planners", options->planners,
-                  "comma-separated planner names, or 'all' for every registered planner")
-      ->capture_default_str();
-  cmd->add_option("--initial-conditions", options->conditions,
-                  "N: initial conditions; condition c uses seed S + c")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  cmd->add_option("--targets", options->targets, "M: sampled target tracks per condition")
-      ->check(CLI::Range(1, 10000000))
-      ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "base seed S (default: the scenario's seed)");
-  cmd->add_option("--conditions", options->subset,
-                  "evaluate only these condition indices, e.g. 0-9,17 (default: all N)");
-  cmd->add_option("--threads", options->threads,
-                  "worker threads per process (default: the cores, shared among the MPI ranks "
-                  "on a node); results do not depend on it")
-      ->check(CLI::Range(0, 4096));
-  cmd->add_option("--out", options->out, "output directory (default out/<scenario>_montecarlo)");
-  cmd->add_flag("--resume", options->resume,
-                "continue the interrupted run in --out: skip the conditions its journal holds");
-  cmd->add_flag("--force", options->force,
-                "start over in an output directory that already holds files");
-  cmd->add_flag("--no-plots", options->no_plots, "skip fig7.png and fig8.png (no gnuplot)");
-  cmd->callback([options] { RunMonteCarlo(*options); });
+void RunCommand(const MonteCarloOptions& options) {
+  RunMonteCarlo(options);
 }
 
 }  // namespace trackcover::tools

@@ -24,80 +24,57 @@ std::string PdCsv(const planners::FlownPlan& flown) {
 
 }  // namespace
 
-void AddPlanCommand(CLI::App& app) {
-  struct Options {
-    std::string file;
-    ScenarioOverrides overrides;
-    std::string out;
-    bool force = false;
-    int threads = 1;
-  };
-  auto options = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "plan", "Plan, fly the plan without a target, write trajectories, controls and plan.json");
-  cmd->add_option("FILE", options->file, "scenario YAML file")->required();
-  cmd->add_option("--planner", options->overrides.planner, "planner name (overrides the file)");
-  cmd->add_option("--param", options->overrides.params,
-                  "planner parameter KEY=VALUE (repeatable; overrides the file)");
-  cmd->add_option("--seed", options->overrides.seed, "seed of the initial positions");
-  cmd->add_option("--out", options->out,
-                  "output directory (default out/plan_<scenario>_<planner>_seed<S>)");
-  cmd->add_option("--threads", options->threads,
-                  "threads for the one-off belief precomputation (0: all cores)")
-      ->check(CLI::Range(0, 1024));
-  cmd->add_flag("--force", options->force, "allow an output directory that already holds files");
-  cmd->callback([options] {
-    const sim::Scenario scenario = LoadScenarioWithOverrides(options->file, options->overrides);
-    const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-    registry.Validate(scenario);
-    const std::filesystem::path out =
-        options->out.empty() ? std::filesystem::path("out") /
-                                   ("plan_" + scenario.name + "_" + scenario.planner.name +
-                                    "_seed" + std::to_string(scenario.seed))
-                             : std::filesystem::path(options->out);
-    if (std::filesystem::exists(out) && !options->force) PrepareOutputDirectory(out, false);
+void RunCommand(const PlanOptions& options) {
+  const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  registry.Validate(scenario);
+  const std::filesystem::path out =
+      options.out.empty()
+          ? std::filesystem::path("out") / ("plan_" + scenario.name + "_" + scenario.planner.name +
+                                            "_seed" + std::to_string(scenario.seed))
+          : std::filesystem::path(options.out);
+  if (std::filesystem::exists(out) && !options.force) PrepareOutputDirectory(out, false);
 
-    const auto start = std::chrono::steady_clock::now();
-    const planners::PlanningContext context(scenario, options->threads);
-    std::unique_ptr<sim::Planner> planner = registry.Create(context);
-    const planners::FlownPlan flown = planners::FlyPlan(context, *planner, scenario);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto start = std::chrono::steady_clock::now();
+  const planners::PlanningContext context(scenario, options.threads);
+  std::unique_ptr<sim::Planner> planner = registry.Create(context);
+  const planners::FlownPlan flown = planners::FlyPlan(context, *planner, scenario);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    sim::JsonObject json;
-    json.Add("scenario", scenario.name)
-        .Add("planner", scenario.planner.name)
-        .Add("seed", static_cast<unsigned long long>(scenario.seed))
-        .Add("n", scenario.NumSensors())
-        .Add("K", scenario.NumSteps())
-        .Add("objective", flown.objective)
-        .Add("iterations", flown.report.iterations)
-        .Add("converged", flown.report.converged)
-        .Add("max_constraint_violation", flown.report.max_constraint_violation)
-        .Add("flown_max_separation_violation", flown.max_separation_violation)
-        .Add("contact_events", flown.contact_events)
-        .Add("objective_history", flown.report.objective_history)
-        .Add("wall_seconds",
-             flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
-        .Add("precompute_seconds", context.PrecomputeSeconds())
-        .Add("total_seconds", wall);
-    const std::string positions =
-        sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);
-    const std::string controls =
-        sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
-    const std::string pd = PdCsv(flown);
-    const std::string plan_json = json.Text();
-    PrepareOutputDirectory(out, options->force);
-    sim::WriteFileAtomically(out / "trajectories.csv", positions);
-    sim::WriteFileAtomically(out / "controls.csv", controls);
-    sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
-    sim::WriteFileAtomically(out / "plan.json", plan_json);
-    std::printf("%s: J = %.6g, %d iterations%s, plan %.3f s, precompute %.3f s -> %s\n",
-                scenario.planner.name.c_str(), flown.objective, flown.report.iterations,
-                flown.report.converged ? " (converged)" : "",
-                flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds,
-                context.PrecomputeSeconds(), out.c_str());
-  });
+  sim::JsonObject json;
+  json.Add("scenario", scenario.name)
+      .Add("planner", scenario.planner.name)
+      .Add("seed", static_cast<unsigned long long>(scenario.seed))
+      .Add("n", scenario.NumSensors())
+      .Add("K", scenario.NumSteps())
+      .Add("objective", flown.objective)
+      .Add("iterations", flown.report.iterations)
+      .Add("converged", flown.report.converged)
+      .Add("max_constraint_violation", flown.report.max_constraint_violation)
+      .Add("flown_max_separation_violation", flown.max_separation_violation)
+      .Add("contact_events", flown.contact_events)
+      .Add("objective_history", flown.report.objective_history)
+      .Add("wall_seconds",
+           flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
+      .Add("precompute_seconds", context.PrecomputeSeconds())
+      .Add("total_seconds", wall);
+  const std::string positions =
+      sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);
+  const std::string controls =
+      sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
+  const std::string pd = PdCsv(flown);
+  const std::string plan_json = json.Text();
+  PrepareOutputDirectory(out, options.force);
+  sim::WriteFileAtomically(out / "trajectories.csv", positions);
+  sim::WriteFileAtomically(out / "controls.csv", controls);
+  sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
+  sim::WriteFileAtomically(out / "plan.json", plan_json);
+  std::printf("%s: J = %.6g, %d iterations%s, plan %.3f s, precompute %.3f s -> %s\n",
+              scenario.planner.name.c_str(), flown.objective, flown.report.iterations,
+              flown.report.converged ? " (converged)" : "",
+              flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds,
+              context.PrecomputeSeconds(), out.c_str());
 }
 
 }  // namespace trackcover::tools

@@ -68,20 +68,12 @@ void PrintSummary(const sim::Scenario& s, const planners::PlannerEntry& planner,
 
 }  // namespace
 
-void AddValidateCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("validate", "Load and check a scenario file, print a summary");
-  auto file = std::make_shared<std::string>();
-  auto overrides = std::make_shared<ScenarioOverrides>();
-  cmd->add_option("FILE", *file, "scenario YAML file")->required();
-  cmd->add_option("--planner", overrides->planner, "check with this planner instead");
-  cmd->add_option("--param", overrides->params, "planner parameter KEY=VALUE (repeatable)");
-  cmd->callback([file, overrides] {
-    const sim::Scenario scenario = LoadScenarioWithOverrides(*file, *overrides);
-    const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-    // Name and parameters are part of a valid scenario.
-    const planners::ParamValues params = registry.Validate(scenario);
-    PrintSummary(scenario, *registry.Find(scenario.planner.name), params);
-  });
+void RunCommand(const ValidateOptions& options) {
+  const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  // Name and parameters are part of a valid scenario.
+  const planners::ParamValues params = registry.Validate(scenario);
+  PrintSummary(scenario, *registry.Find(scenario.planner.name), params);
 }
 
 }  // namespace trackcover::tools

@@ -1,15 +1,15 @@
 #pragma once
-// Subcommands of `trackcover`. Each Add* registers one CLI11 subcommand whose callback does
-// the work; errors are thrown (UsageError/ScenarioError -> exit 2, anything else -> exit 1).
-#include <CLI/CLI.hpp>
+// The subcommands of `trackcover`, one overload per parsed options struct (command_line.hpp).
+// Errors are thrown: UsageError/ScenarioError -> exit 2, anything else -> exit 1 (main.cpp).
+#include "command_line.hpp"
 
 namespace trackcover::tools {
 
-void AddValidateCommand(CLI::App& app);
-void AddRunCommand(CLI::App& app);
-void AddMonteCarloCommand(CLI::App& app);
-void AddPlanCommand(CLI::App& app);
-void AddFigureCommand(CLI::App& app);
-void AddCoverageCommand(CLI::App& app);
+void RunCommand(const ValidateOptions& options);
+void RunCommand(const RunOptions& options);
+void RunCommand(const MonteCarloOptions& options);
+void RunCommand(const PlanOptions& options);
+void RunCommand(const FigureOptions& options);
+void RunCommand(const CoverageOptions& options);
 
 }  // namespace trackcover::tools

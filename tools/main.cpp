@@ -1,36 +1,25 @@
 // trackcover: closed-loop simulator for mobile sensor networks tracking a maneuvering target.
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <variant>
 
 #include "cli_common.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "trackcover/render/video_encoder.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "trackcover: plan, simulate and evaluate mobile sensor networks that must detect a "
-      "maneuvering target (Wei & Ferrari, IEEE TAC 2015)"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "trackcover 0.1.0");
-  trackcover::tools::AddValidateCommand(app);
-  trackcover::tools::AddRunCommand(app);
-  trackcover::tools::AddMonteCarloCommand(app);
-  trackcover::tools::AddPlanCommand(app);
-  trackcover::tools::AddFigureCommand(app);
-  trackcover::tools::AddCoverageCommand(app);
+  const trackcover::tools::ParsedCommandLine parsed =
+      trackcover::tools::ParseCommandLine(argc, argv);
+  if (!parsed.command) {  // --help, --version or a usage error
+    std::fputs(parsed.out.c_str(), stdout);
+    std::fputs(parsed.err.c_str(), stderr);
+    return parsed.exit_code;
+  }
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
+    std::visit([](const auto& options) { trackcover::tools::RunCommand(options); },
+               *parsed.command);
   } catch (const trackcover::sim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
@@ -42,6 +31,9 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  } catch (...) {  // e.g. a library's own exception type: still a message, never a terminate
+    std::fprintf(stderr, "internal error: an exception that is not a std::exception\n");
     return 1;
   }
   return 0;

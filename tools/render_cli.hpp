@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "command_line.hpp"
 #include "trackcover/render/density_grid.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/planner.hpp"
@@ -23,15 +24,6 @@ FrameSize ParseFrameSize(const std::string& text, bool even);
 
 // The pdf of the target's position at time t, or nothing to draw no heat map.
 using DensitySource = std::function<std::optional<render::DensityGrid>(double)>;
-
-struct VideoRequest {
-  std::string video;   // MP4 path, empty for none
-  std::string frames;  // PNG directory, empty for none
-  double fps = 30.0;
-  std::string size = "1280x720";
-  bool force = false;
-  bool Wanted() const { return !video.empty() || !frames.empty(); }
-};
 
 // Throws UsageError for bad values, an unwritable destination, an existing output (without
 // force), a missing ffmpeg (naming its package) or a missing font. Touches nothing.

@@ -1,10 +1,13 @@
 #include "yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -80,6 +83,71 @@ std::optional<double> ReadDecimal(std::string_view s, std::size_t& i) {
 SourceLocation LocationOf(const std::string& file, const YAML::Mark& mark) {
   if (mark.is_null() || mark.line < 0) return SourceLocation{file, 0, 0};
   return SourceLocation{file, mark.line + 1, mark.column + 1};
+}
+
+// Counts a text's documents with yaml-cpp's event parser, stopping where it stops making
+// progress: yaml-cpp 0.7 (Debian 12) turns a token no node can start with, such as a lone ',',
+// into an endless run of empty documents at that token, and YAML::LoadAll then allocates
+// until the machine runs out of memory (yaml-cpp issue 1040, fixed upstream in 2024).
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  // Per document: its first token (to see progress) and its root node (for messages).
+  struct Start {
+    YAML::Mark token;
+    std::optional<YAML::Mark> root;
+  };
+  std::vector<Start> documents;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back({mark, {}}); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Node(const YAML::Mark& mark) {
+    if (!documents.empty() && !documents.back().root) documents.back().root = mark;
+  }
+};
+
+struct DocumentScan {
+  std::size_t count = 0;
+  YAML::Mark second_root;              // with count > 1: where the second document is
+  std::optional<YAML::Mark> stuck_at;  // set: the parser made no progress here
+};
+
+DocumentScan ScanDocuments(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  DocumentScan scan;
+  while (parser.HandleNextDocument(starts)) {
+    const auto& d = starts.documents;
+    // Every document consumes at least one token, so a real next one starts further on.
+    if (d.size() >= 2 && d[d.size() - 1].token.pos == d[d.size() - 2].token.pos) {
+      scan.stuck_at = d.back().token;
+      return scan;
+    }
+  }
+  scan.count = starts.documents.size();
+  if (scan.count > 1) {
+    const DocumentStarts::Start& second = starts.documents[1];
+    scan.second_root = second.root.value_or(second.token);
+  }
+  return scan;
 }
 
 std::string Join(const std::vector<std::string>& items) {
@@ -396,20 +464,25 @@ void YamlMap::Finish() const {
 // ---------------------------------------------------------------------------------------------
 
 YamlValue ParseYamlDocument(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    const DocumentScan scan = ScanDocuments(text);
+    if (scan.stuck_at) {
+      throw ScenarioError(LocationOf(file, *scan.stuck_at), "",
+                          "YAML syntax error: no YAML node can start here");
+    }
+    if (scan.count == 0) {
+      throw ScenarioError(SourceLocation{file, 0, 0}, "", "the document is empty");
+    }
+    if (scan.count > 1) {
+      throw ScenarioError(LocationOf(file, scan.second_root), "",
+                          "expected one YAML document, found " + std::to_string(scan.count));
+    }
+    document = YAML::Load(text);
   } catch (const YAML::Exception& e) {  // ParserException and its kin all carry a mark
     throw ScenarioError(LocationOf(file, e.mark), "", "YAML syntax error: " + e.msg);
   }
-  if (documents.empty()) {
-    throw ScenarioError(SourceLocation{file, 0, 0}, "", "the document is empty");
-  }
-  if (documents.size() > 1) {
-    throw ScenarioError(LocationOf(file, documents[1].Mark()), "",
-                        "expected one YAML document, found " + std::to_string(documents.size()));
-  }
-  return YamlValue(documents[0], file, "", documents[0].Mark());
+  return YamlValue(document, file, "", document.Mark());
 }
 
 }  // namespace trackcover::sim

@@ -605,6 +605,17 @@ TEST_CASE("loader: YAML syntax errors and files", "[scenario_loader]") {
     CHECK_THAT(two.message(), Catch::Contains("expected one YAML document, found 2"));
     CHECK_THAT(LoadError("- 1\n- 2\n").message(), Catch::Contains("expected a map with keys name"));
   }
+  SECTION("a token no node can start with is an error, not an endless run of documents") {
+    // yaml-cpp 0.7's LoadAll loops forever on these, allocating (found by the loader fuzzer).
+    const ScenarioError lone = LoadError(",");
+    CHECK(lone.where().line == 1);
+    CHECK(lone.where().column == 1);
+    CHECK_THAT(lone.message(), Catch::StartsWith("YAML syntax error: "));
+    const ScenarioError after = LoadError(kBase + "---\n,\n");  // after a whole document
+    CHECK(after.where().line == 37);
+    CHECK(after.where().column == 1);
+    CHECK_THAT(after.message(), Catch::StartsWith("YAML syntax error: "));
+  }
   SECTION("file not found") {
     const std::string path = "/nonexistent-dir/no-such-scenario.yaml";
     try {

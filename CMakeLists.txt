@@ -13,6 +13,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(TRACKCOVER_WERROR "Treat warnings as errors (CI)" OFF)
 option(TRACKCOVER_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRACKCOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(TRACKCOVER_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TRACKCOVER_FUZZ "Build only the libFuzzer targets and what they link (clang)" OFF)
+
+# Whole-program instrumentation: a library left uninstrumented hides its bugs from ASan, and
+# -fno-sanitize-recover makes every UBSan report fatal so ctest sees it (docs/hardening.md).
+if(TRACKCOVER_SANITIZE OR TRACKCOVER_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings for our own targets only, never for the Debian packages' headers.
 add_library(trackcover_warnings INTERFACE)
@@ -27,6 +37,18 @@ find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+
+if(TRACKCOVER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRACKCOVER_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback for our own code; the fuzz executables add -fsanitize=fuzzer (main).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_subdirectory(sim)
+  add_subdirectory(tools)  # only the command-line parser library in this mode
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(sim)
 add_subdirectory(render)

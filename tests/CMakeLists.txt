@@ -25,7 +25,14 @@ target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_planners)
 
+# The command-line grammar (tools/command_line.hpp), parsed without running anything.
+add_executable(test_tools tools/test_command_line.cpp)
+target_link_libraries(test_tools PRIVATE trackcover_command_line Catch2::Catch2WithMain
+                                         trackcover_warnings)
+catch_discover_tests(test_tools)
+
 add_subdirectory(cli)
+add_subdirectory(fuzz)  # replays of the fuzz targets' seeds and past findings
 
 add_executable(test_render
   render/test_scene_building.cpp

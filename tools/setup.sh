@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
 # One-step set-up on a fresh Debian 12 machine (as root): install the packages named in
 # tools/apt-packages.txt, configure and build into build/, then either run the main job on the
-# default scenario (`main`) or the whole test suite through ctest (`test`).
+# default scenario (`main`) or the whole test suite through ctest (`test`). `test` then runs the
+# suite again in build-asan/ under AddressSanitizer + UBSan and fuzzes each libFuzzer target
+# briefly (tools/fuzz.sh); `asan` and `fuzz [SECONDS]` run just those (docs/hardening.md).
 set -euo pipefail
 mode="${1:-main}"
+case "$mode" in
+  main | test | build | asan | fuzz) ;;
+  *)
+    echo "usage: tools/setup.sh [main|test|build|asan|fuzz [SECONDS]]" >&2
+    exit 2
+    ;;
+esac
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 
@@ -23,13 +32,34 @@ fi
 werror=OFF
 [ -n "${CI:-}" ] && werror=ON
 jobs=$(nproc)
-echo "== configuring (warnings as errors: $werror)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTRACKCOVER_WERROR="$werror" >/dev/null
-echo "== building with $jobs jobs"
-cmake --build build -j "$jobs"
+started=$SECONDS
+phase() { echo "== $1 (at $((SECONDS - started)) s)"; }
+
+release_build() {
+  phase "configuring build/ (Release; warnings as errors: $werror)"
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTRACKCOVER_WERROR="$werror" >/dev/null
+  phase "building build/ with $jobs jobs"
+  cmake --build build -j "$jobs"
+}
+
+# The whole ctest suite again, every target built with ASan + UBSan; any report fails its test.
+# -O1 -g1 (line tables: file:line in every report) keep the build and the slow tests affordable
+# on 2 cores; no benchmarks.
+asan_tests() {
+  phase "configuring build-asan/ (AddressSanitizer + UndefinedBehaviorSanitizer)"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    -DTRACKCOVER_SANITIZE=ON -DTRACKCOVER_BUILD_BENCHMARKS=OFF -DTRACKCOVER_WERROR="$werror" >/dev/null
+  phase "building build-asan/ with $jobs jobs"
+  cmake --build build-asan -j "$jobs"
+  phase "test suite under ASan + UBSan"
+  # shellcheck source=tools/sanitizers/env.sh
+  source tools/sanitizers/env.sh
+  TRACKCOVER_SANITIZED=1 ctest --test-dir build-asan --output-on-failure -j "$jobs"
+}
 
 case "$mode" in
   main)
+    release_build
     # The paper reproduction (Section V, Fig. 7-8): the paper's five planners from 20 random
     # initial conditions, 2000 sampled tracks each, in a few minutes on 2 cores. The paper's
     # N = 100 is the same command with --initial-conditions 100 (README, Reproduction).
@@ -42,12 +72,15 @@ case "$mode" in
       --video out/paper_fig5/vim_mission.mp4 --force
     ;;
   test)
-    echo "== test suite"
+    release_build
+    phase "test suite (Release)"
     ctest --test-dir build --output-on-failure -j "$jobs"
+    asan_tests
+    phase "fuzzing"
+    TRACKCOVER_WERROR="$werror" bash tools/fuzz.sh 45
+    phase "all passed"
     ;;
-  build) ;;
-  *)
-    echo "usage: tools/setup.sh [main|test|build]" >&2
-    exit 2
-    ;;
+  asan) asan_tests ;;
+  fuzz) TRACKCOVER_WERROR="$werror" bash tools/fuzz.sh "${2:-45}" ;;
+  build) release_build ;;
 esac

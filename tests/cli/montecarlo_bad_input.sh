@@ -3,6 +3,7 @@
 # journal and a journal written by other arguments.
 set -euo pipefail
 bin=$1 scenario=$2 out=$3
+source "$(dirname "$0")/montecarlo_common.sh"
 rm -rf "$out"
 mkdir -p "$out"
 expect_2() {  # expect_2 MESSAGE-REGEX ARGS...

@@ -28,3 +28,12 @@ wait_records() {
   echo "timed out waiting for $2 records"
   return 1
 }
+# Under the sanitizers (TRACKCOVER_SANITIZED, set by tools/sanitizers/env.sh) the belief
+# precomputation every run starts with is ~7x slower; 4 m grid cells instead of the scenario's
+# own (1 m for paper_fig5; 2 m cells would still be convolved at 2 m) make it ~7x cheaper and
+# change none of the properties these tests check (reproducible bytes, resume, refusals).
+if [ -n "${TRACKCOVER_SANITIZED:-}" ]; then
+  coarse="$out.sanitized.yaml"
+  { cat "$scenario"; echo "coverage: {cell_size: 4}"; } > "$coarse"
+  scenario=$coarse
+fi

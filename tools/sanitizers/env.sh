@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced before running anything from build-asan/ or build-fuzz/ (tools/setup.sh test,
 # tools/fuzz.sh, docs/hardening.md): every sanitizer report is fatal and carries a stack, and
 # LeakSanitizer skips only the system libraries named in lsan.supp.

@@ -10,14 +10,14 @@
 #include "trackcover/sim/scenario.hpp"
 
 int main(int argc, char** argv) {
-  const trackcover::tools::ParsedCommandLine parsed =
-      trackcover::tools::ParseCommandLine(argc, argv);
-  if (!parsed.command) {  // --help, --version or a usage error
-    std::fputs(parsed.out.c_str(), stdout);
-    std::fputs(parsed.err.c_str(), stderr);
-    return parsed.exit_code;
-  }
   try {
+    const trackcover::tools::ParsedCommandLine parsed =
+        trackcover::tools::ParseCommandLine(argc, argv);
+    if (!parsed.command) {  // --help, --version or a usage error
+      std::fputs(parsed.out.c_str(), stdout);
+      std::fputs(parsed.err.c_str(), stderr);
+      return parsed.exit_code;
+    }
     std::visit([](const auto& options) { trackcover::tools::RunCommand(options); },
                *parsed.command);
   } catch (const trackcover::sim::ScenarioError& e) {

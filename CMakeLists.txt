@@ -31,6 +31,11 @@ target_compile_options(trackcover_warnings INTERFACE -Wall -Wextra -Wpedantic -W
 if(TRACKCOVER_WERROR)
   target_compile_options(trackcover_warnings INTERFACE -Werror)
 endif()
+# GCC's -Wmaybe-uninitialized reports false positives in the sanitized -O1 build (inside
+# libstdc++'s std::regex, from tests/sim/test_resources.cpp); the Release build keeps it.
+if(TRACKCOVER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(trackcover_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)

@@ -153,9 +153,9 @@ TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]
   sim::Scenario scenario =
       sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
   scenario.seed = 11;
-  const planners::FlownPlan vim = Fly(
-      scenario, "vim",
-      {Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
+  const planners::FlownPlan vim =
+      Fly(scenario, "vim",
+          {Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
   const planners::FlownPlan greedy = Fly(scenario, "greedy");
   INFO("vim " << vim.objective << ", greedy " << greedy.objective);
   CHECK(vim.objective >= greedy.objective);

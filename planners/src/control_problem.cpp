@@ -70,19 +70,6 @@ double ControlProblem::Required(int m, int i, int l) const {
   return it->second[m];
 }
 
-sim::NetworkPositions ControlProblem::Rollout(const ControlPlan& u) const {
-  sim::NetworkPositions positions(steps_, std::vector<Eigen::Vector2d>(n_));
-  for (int i = 0; i < n_; ++i) {
-    Eigen::VectorXd s = initial_[i];
-    const sim::DiscreteDynamics& d = discrete_[i];
-    for (int k = 0; k < steps_; ++k) {
-      s = d.ad * s + d.bd * u[k][i];
-      positions[k][i] = s.head<2>();
-    }
-  }
-  return positions;
-}
-
 namespace {
 
 // One vehicle's positions at the separation times, with fixed-size matrices for the common

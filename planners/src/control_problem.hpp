@@ -62,8 +62,6 @@ class ControlProblem {
 
   int SeparationSubsteps() const { return substeps_; }
 
-  // Positions s_i(t_k) for k = 1..K (row k - 1).
-  sim::NetworkPositions Rollout(const ControlPlan& u) const;
   // Positions at the separation times: row k * h + j is t_k + (j + 1) (t_{k+1} - t_k) / h.
   sim::NetworkPositions FineRollout(const ControlPlan& u) const;
   // Phi and, if grad is given, dPhi/du (the costate is returned through `costate_b`, the

@@ -140,20 +140,21 @@ class DirectNlp : public Ipopt::TNLP {
                   Number* values) override {
     Index e = 0;
     Index row = 0;
+    // Structure on the first call (values == nullptr), values on later ones, in one order.
+    const auto put = [&](Index col, double v) {
+      if (values == nullptr) {
+        rows[e] = row;
+        cols[e] = col;
+      } else {
+        values[e] = v;
+      }
+      ++e;
+    };
     for (int i = 0; i < problem_.NumVehicles(); ++i) {
       const sim::DiscreteDynamics& d = problem_.Dynamics(i);
       const int nx = Nx(i);
       for (int k = 0; k < problem_.NumSteps(); ++k) {
         for (int c = 0; c < nx; ++c, ++row) {
-          auto put = [&](Index col, double v) {
-            if (values == nullptr) {
-              rows[e] = row;
-              cols[e] = col;
-            } else {
-              values[e] = v;
-            }
-            ++e;
-          };
           put(S(i, k) + c, 1.0);
           if (k > 0) {
             for (int q = 0; q < nx; ++q) put(S(i, k - 1) + q, -d.ad(c, q));
@@ -163,21 +164,14 @@ class DirectNlp : public Ipopt::TNLP {
         }
       }
     }
+    std::vector<std::pair<Index, double>> entries;  // one pair's, reused
     for (const PairStep& p : pairs_) {
       const Eigen::Vector2d diff =
           values == nullptr ? Eigen::Vector2d::Zero()
                             : Eigen::Vector2d(PairPosition(x, p.i, p) - PairPosition(x, p.l, p));
-      std::vector<std::pair<Index, double>> entries;
+      entries.clear();
       PairColumns(p, &entries, diff);
-      for (const auto& [col, v] : entries) {
-        if (values == nullptr) {
-          rows[e] = row;
-          cols[e] = col;
-        } else {
-          values[e] = v;
-        }
-        ++e;
-      }
+      for (const auto& [col, v] : entries) put(col, v);
       ++row;
     }
     return true;

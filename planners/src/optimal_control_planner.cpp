@@ -166,7 +166,6 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
 
 void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
                                   std::span<const Eigen::VectorXd> initial_states) {
-  const auto start = std::chrono::steady_clock::now();
   // Shared precomputation first, so plan_seconds is the planner's own time only.
   context_.UniformTimeCoverage(plan_steps_);
   context_.WorldStepCoverage();
@@ -184,7 +183,6 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
-  (void)start;
 }
 
 void OptimalControlPlanner::Act(const sim::Observation& observation,

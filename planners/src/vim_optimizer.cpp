@@ -93,10 +93,7 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
         break;
       }
     }
-    if (!accepted) {
-      problem.Evaluate(u, multipliers, &grad, &costate_b);  // restore the costate at u
-      return true;  // no ascent left at this resolution: a stationary point
-    }
+    if (!accepted) return true;  // no ascent left at this resolution: a stationary point
     const double merit_change =
         std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-300);
     u = std::move(candidate);

@@ -42,6 +42,21 @@ PlannerEntry VimPlannerEntry() {
        1000.0,
        {},
        "augmented-Lagrangian multiplier updates for the separation constraints"});
+  entry.params.push_back({"initial_rho",
+                          ParamType::kDouble,
+                          "1e-5",
+                          1e-12,
+                          1e6,
+                          {},
+                          "separation weight of the first round (small: coverage first)"});
+  entry.params.push_back({"restart_rho",
+                          ParamType::kDouble,
+                          "1e-3",
+                          0.0,
+                          1e6,
+                          {},
+                          "weight of the restart with the sensors apart when the first run ends "
+                          "below its start or unseparated (0: never restart)"});
   entry.params.push_back({"tolerance",
                           ParamType::kDouble,
                           "1e-6",
@@ -57,6 +72,8 @@ PlannerEntry VimPlannerEntry() {
                                                                : VimUpdate::kQuasiNewton;
     settings.max_iterations = values.Int("max_iterations");
     settings.round_iterations = values.Int("round_iterations");
+    settings.initial_rho = values.Double("initial_rho");
+    settings.restart_rho = values.Double("restart_rho");
     settings.max_rounds = values.Int("max_rounds");
     settings.tolerance_merit = values.Double("tolerance");
     settings.tolerance_control = values.Double("tolerance");

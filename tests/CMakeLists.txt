@@ -1,4 +1,8 @@
 # One Catch2 executable per library; every TEST_CASE becomes a ctest test.
+# Under the sanitizers, statistical tests run a slice of their seeds (support/workload.hpp).
+if(TRACKCOVER_SANITIZE)
+  add_compile_definitions(TRACKCOVER_SANITIZED_BUILD)
+endif()
 add_executable(test_sim
   sim/test_distribution.cpp
   sim/test_target_model.cpp

@@ -8,7 +8,7 @@ seconds="${1:-45}"
 cd "$(dirname "$0")/.."
 echo "== configuring build-fuzz/ (clang, libFuzzer + ASan + UBSan)"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DTRACKCOVER_FUZZ=ON -DTRACKCOVER_WERROR="${TRACKCOVER_WERROR:-OFF}" >/dev/null
+  -DCMAKE_UNITY_BUILD=ON -DTRACKCOVER_FUZZ=ON -DTRACKCOVER_WERROR="${TRACKCOVER_WERROR:-OFF}" >/dev/null
 cmake --build build-fuzz -j "$(nproc)"
 # shellcheck source=tools/sanitizers/env.sh
 source tools/sanitizers/env.sh

@@ -35,9 +35,12 @@ jobs=$(nproc)
 started=$SECONDS
 phase() { echo "== $1 (at $((SECONDS - started)) s)"; }
 
+# Unity builds (CMake batches of 8 sources per compiler run) halve a clean build on 2 cores;
+# configure a build directory with -DCMAKE_UNITY_BUILD=OFF for quick incremental edits.
 release_build() {
   phase "configuring build/ (Release; warnings as errors: $werror)"
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTRACKCOVER_WERROR="$werror" >/dev/null
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
+    -DTRACKCOVER_WERROR="$werror" >/dev/null
   phase "building build/ with $jobs jobs"
   cmake --build build -j "$jobs"
 }
@@ -48,7 +51,8 @@ release_build() {
 asan_tests() {
   phase "configuring build-asan/ (AddressSanitizer + UndefinedBehaviorSanitizer)"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-    -DTRACKCOVER_SANITIZE=ON -DTRACKCOVER_BUILD_BENCHMARKS=OFF -DTRACKCOVER_WERROR="$werror" >/dev/null
+    -DCMAKE_UNITY_BUILD=ON -DTRACKCOVER_SANITIZE=ON -DTRACKCOVER_BUILD_BENCHMARKS=OFF \
+    -DTRACKCOVER_WERROR="$werror" >/dev/null
   phase "building build-asan/ with $jobs jobs"
   cmake --build build-asan -j "$jobs"
   phase "test suite under ASan + UBSan"

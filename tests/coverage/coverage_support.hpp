@@ -7,12 +7,25 @@
 #include <string>
 #include <vector>
 
+#include "support/paper_model.hpp"
+#include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/scenario.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 #include "trackcover/sim/target_model.hpp"
 
 namespace trackcover::testing {
+
+inline const sim::Region kPaperRegion{0.0, 600.0, -150.0, 300.0};
+
+// The coverage model of Table I, 1 m cells, on paper_fig5's region unless told.
+inline sim::CoverageModel PaperCoverageModel(double margin = 60.0,
+                                             const sim::Region& region = kPaperRegion) {
+  sim::CoverageSettings settings;
+  settings.cell_size = 1.0;
+  settings.margin = margin;
+  return sim::CoverageModel::Build(PaperTableOneModel(), region, settings);
+}
 
 inline sim::Scenario PaperFig5Scenario() {
   return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");

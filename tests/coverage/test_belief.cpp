@@ -7,20 +7,8 @@
 
 using namespace trackcover;
 
-namespace {
-
-sim::CoverageModel PaperModelWithMargin(double margin) {
-  sim::CoverageSettings settings;
-  settings.cell_size = 1.0;
-  settings.margin = margin;
-  return sim::CoverageModel::Build(testing::PaperTableOneModel(),
-                                   sim::Region{0.0, 600.0, -150.0, 300.0}, settings);
-}
-
-}  // namespace
-
 TEST_CASE("f_X1 is the Gaussian: unit mass, its mean and covariance", "[coverage][belief]") {
-  const sim::CoverageModel model = PaperModelWithMargin(60.0);
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   const sim::DensityGrid& b = model.Belief(0);
   CHECK(b.Mass() == Approx(1.0).margin(1e-12));
   CHECK(b.Mean().x() == Approx(20.0).margin(1e-9));
@@ -36,7 +24,7 @@ TEST_CASE("f_X1 is the Gaussian: unit mass, its mean and covariance", "[coverage
 
 TEST_CASE("belief moments match the model exactly and 10^6 sampled tracks", "[coverage][belief]") {
   // A wide margin keeps every track on the grid, so the moments are those of the whole law.
-  const sim::CoverageModel model = PaperModelWithMargin(400.0);
+  const sim::CoverageModel model = testing::PaperCoverageModel(400.0);
   const sim::TargetModel target = testing::PaperTableOneModel();
   const int m = model.NumIntervals();
   REQUIRE(m == 5);

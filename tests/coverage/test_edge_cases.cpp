@@ -10,21 +10,8 @@
 
 using namespace trackcover;
 
-namespace {
-
-sim::CoverageModel PaperModel(const sim::Region& region, double margin) {
-  sim::CoverageSettings settings;
-  settings.cell_size = 1.0;
-  settings.margin = margin;
-  return sim::CoverageModel::Build(testing::PaperTableOneModel(), region, settings);
-}
-
-const sim::Region kPaperRegion{0.0, 600.0, -150.0, 300.0};
-
-}  // namespace
-
 TEST_CASE("a sensor far from all mass: p = 0, gradient 0, nothing NaN", "[coverage][edge]") {
-  const sim::CoverageModel model = PaperModel(kPaperRegion, 60.0);
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   const sim::FastCoverage fast(model, {0.0, 5.0, 25.0, 50.0});
   const Eigen::Vector2d spots[] = {{590.0, 290.0}, {-1e5, 3e4}, {20.0, 100.0}};
   for (int k = 0; k < fast.NumTimes(); ++k) {
@@ -50,7 +37,7 @@ TEST_CASE("a sensor far from all mass: p = 0, gradient 0, nothing NaN", "[covera
 
 TEST_CASE("disk on the mean as t -> t_j: the origin-inside case is continuous",
           "[coverage][edge]") {
-  const sim::CoverageModel model = PaperModel(kPaperRegion, 60.0);
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   const sim::TargetModel target = testing::PaperTableOneModel();
   // t = T0: the Gaussian's mass within r of its mean, 1 - exp(-r^2 / (2 sigma^2)).
   for (double r : {2.0, 5.0, 9.0}) {
@@ -81,7 +68,7 @@ TEST_CASE("disk on the mean as t -> t_j: the origin-inside case is continuous",
 TEST_CASE("disks straddling the region boundary see the mass beyond it", "[coverage][edge]") {
   // The target crosses x = 300 during interval 2 (10, 20]: cut the region there.
   const sim::Region region{0.0, 300.0, -150.0, 300.0};
-  const sim::CoverageModel model = PaperModel(region, 40.0);
+  const sim::CoverageModel model = testing::PaperCoverageModel(40.0, region);
   const sim::TargetModel target = testing::PaperTableOneModel();
   std::vector<testing::Query> queries;
   for (double t : {17.0, 19.0, 20.0}) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "coverage_support.hpp"
+#include "support/workload.hpp"
 #include "trackcover/sim/coverage.hpp"
 
 using namespace trackcover;
@@ -44,8 +45,8 @@ TEST_CASE("exact P_d matches 10^6 sampled tracks of the paper's model, fast path
   const sim::Scenario scenario = testing::PaperFig5Scenario();
   const sim::CoverageModel model = sim::CoverageModel::Build(scenario);
   const std::vector<testing::Query> queries = PaperQueries(scenario.target);
-  const std::vector<testing::SampledP> sampled =
-      testing::SampleDetection(scenario.target, queries, 1000000, 20240601);
+  const std::vector<testing::SampledP> sampled = testing::SampleDetection(
+      scenario.target, queries, testing::FullOrSlice(1000000, 200000), 20240601);
 
   std::vector<double> times;
   for (const auto& q : queries) times.push_back(q.t);

@@ -8,20 +8,8 @@
 
 using namespace trackcover;
 
-namespace {
-
-sim::CoverageModel PaperModel() {
-  sim::CoverageSettings settings;
-  settings.cell_size = 1.0;
-  settings.margin = 60.0;
-  return sim::CoverageModel::Build(testing::PaperTableOneModel(),
-                                   sim::Region{0.0, 600.0, -150.0, 300.0}, settings);
-}
-
-}  // namespace
-
 TEST_CASE("objective is the time average of the summed P_d", "[coverage][fast]") {
-  const sim::CoverageModel model = PaperModel();
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   const std::vector<double> times = {1.0, 11.0, 26.0, 47.0};
   const sim::FastCoverage fast(model, times);
   const sim::TargetModel target = testing::PaperTableOneModel();
@@ -54,7 +42,7 @@ TEST_CASE("objective is the time average of the summed P_d", "[coverage][fast]")
 }
 
 TEST_CASE("precomputation gives identical results on 1 and 2 threads", "[coverage][fast]") {
-  const sim::CoverageModel model = PaperModel();
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   std::vector<double> times;
   for (int k = 0; k <= 50; ++k) times.push_back(static_cast<double>(k));
   const sim::FastCoverage one(model, times, 1);
@@ -72,7 +60,7 @@ TEST_CASE("precomputation gives identical results on 1 and 2 threads", "[coverag
 
 TEST_CASE("stored time marginals: mass, mean and the edge-compensated covariance",
           "[coverage][fast]") {
-  const sim::CoverageModel model = PaperModel();
+  const sim::CoverageModel model = testing::PaperCoverageModel();
   const sim::TargetModel target = testing::PaperTableOneModel();
   const std::vector<double> times = {0.0, 4.0, 10.0, 18.5, 33.0, 50.0};
   const sim::FastCoverage fast(model, times);

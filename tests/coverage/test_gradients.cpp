@@ -10,14 +10,8 @@ using namespace trackcover;
 
 namespace {
 
-const sim::CoverageModel& PaperModel() {
-  static const sim::CoverageModel model = [] {
-    sim::CoverageSettings settings;
-    settings.cell_size = 1.0;
-    settings.margin = 60.0;
-    return sim::CoverageModel::Build(testing::PaperTableOneModel(),
-                                     sim::Region{0.0, 600.0, -150.0, 300.0}, settings);
-  }();
+const sim::CoverageModel& CachedPaperModel() {
+  static const sim::CoverageModel model = testing::PaperCoverageModel();
   return model;
 }
 
@@ -50,7 +44,7 @@ std::vector<testing::Query> GradientQueries() {
 
 TEST_CASE("exact gradient equals central differences of the exact P_d to 1e-4",
           "[coverage][gradient]") {
-  const sim::CoverageModel& model = PaperModel();
+  const sim::CoverageModel& model = CachedPaperModel();
   for (const testing::Query& q : GradientQueries()) {
     Eigen::Vector2d g;
     const double p = model.ExactPd(q.t, q.s, q.r, &g);
@@ -66,7 +60,7 @@ TEST_CASE("exact gradient equals central differences of the exact P_d to 1e-4",
 
 TEST_CASE("fast gradient equals central differences of the fast P_d to 1e-4",
           "[coverage][gradient]") {
-  const sim::CoverageModel& model = PaperModel();
+  const sim::CoverageModel& model = CachedPaperModel();
   const std::vector<testing::Query> queries = GradientQueries();
   std::vector<double> times;
   for (const auto& q : queries) times.push_back(q.t);
@@ -94,7 +88,7 @@ TEST_CASE("fast gradient equals central differences of the fast P_d to 1e-4",
 
 TEST_CASE("dJ/ds_i(t_k) of a random network trajectory matches finite differences of J",
           "[coverage][gradient]") {
-  const sim::CoverageModel& model = PaperModel();
+  const sim::CoverageModel& model = CachedPaperModel();
   const sim::TargetModel target = testing::PaperTableOneModel();
   constexpr int kTimes = 25;
   constexpr int kSensors = 4;

@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "planner_test_support.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
@@ -42,10 +43,6 @@ double OverlapsPerStep(const planners::FlownPlan& flown, const sim::Scenario& sc
     }
   }
   return count / static_cast<double>(flown.positions.size() - 1);
-}
-
-sim::Scenario PaperFig5() {
-  return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
 }
 
 // Mean and SD of J over `seeds`, settings spread over two threads (each result is independent
@@ -161,7 +158,7 @@ std::vector<std::size_t> PrintBest(const char* title, const std::vector<Setting>
 }  // namespace
 
 TEST_CASE("potential gains tuned on seeds disjoint from the reported ones", "[.tuning]") {
-  const planners::PlanningContext context(PaperFig5());
+  const planners::PlanningContext context(planners::testing::PaperScenario());
   for (const std::string gap : {"hull", "fov"}) {
     std::printf("repulsion_gap %s\n", gap.c_str());
     // Stage 1: a coarse grid on tuning seeds 101-105.
@@ -188,7 +185,7 @@ TEST_CASE("potential gains tuned on seeds disjoint from the reported ones", "[.t
 }
 
 TEST_CASE("baseline J on paper_fig5 through FlyPlan", "[.baselines]") {
-  const planners::PlanningContext context(PaperFig5());
+  const planners::PlanningContext context(planners::testing::PaperScenario());
   const std::vector<Setting> settings = {
       {"potential", "potential", {}},
       // With the gains tuned for the FoV gap ("[.tuning]", stage 3).

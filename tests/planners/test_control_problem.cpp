@@ -42,7 +42,7 @@ sim::Scenario CrowdedScenario(const sim::VehicleDynamics& dynamics) {
   return s;
 }
 
-std::vector<Eigen::VectorXd> Starts(const sim::Scenario& s) {
+std::vector<Eigen::VectorXd> InitialStates(const sim::Scenario& s) {
   std::vector<Eigen::VectorXd> starts;
   for (const sim::SensorSpec& sensor : s.sensors) {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(sensor.dynamics.StateDim());
@@ -61,7 +61,7 @@ TEST_CASE("the costate gradient matches finite differences with separation insid
     const sim::Scenario scenario = CrowdedScenario(dynamics);
     const planners::PlanningContext context(scenario);
     const int steps = 10;  // 4 world steps per control, separation checked at each
-    const planners::ControlProblem problem(scenario, Starts(scenario),
+    const planners::ControlProblem problem(scenario, InitialStates(scenario),
                                            context.UniformTimeCoverage(steps), 0, steps, 0.05, 4);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> uniform(-0.8, 0.8);
@@ -109,8 +109,9 @@ TEST_CASE("separation counts the times inside a control interval", "[control]") 
   u[0][0] = {1.0, 0.0};  // 12 m right
   u[0][1] = {-1.0, 0.0};
   const auto violation = [&](int substeps) {
-    const planners::ControlProblem problem(
-        scenario, Starts(scenario), context.UniformTimeCoverage(steps), 0, steps, 0.0, substeps);
+    const planners::ControlProblem problem(scenario, InitialStates(scenario),
+                                           context.UniformTimeCoverage(steps), 0, steps, 0.0,
+                                           substeps);
     return problem.MaxViolation(u);
   };
   CHECK(violation(1) == 0.0);                         // the ends: 12 m apart

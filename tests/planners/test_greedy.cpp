@@ -5,6 +5,8 @@
 
 #include "../../planners/src/arrival_table.hpp"
 #include "../../planners/src/greedy_planner.hpp"
+#include "planner_test_support.hpp"
+#include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
@@ -13,20 +15,8 @@ using namespace trackcover;
 
 namespace {
 
-sim::Scenario PaperFig5() {
-  return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
-}
-
 std::vector<Eigen::Vector2d> Starts(const sim::Scenario& scenario) {
   return sim::InitialPositions(scenario, scenario.seed);
-}
-
-std::unique_ptr<sim::Planner> MakeNamed(const planners::PlanningContext& context,
-                                        const std::string& name) {
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry* entry = registry.Find(name);
-  REQUIRE(entry != nullptr);
-  return entry->make(context, planners::ValidateParams(name, entry->params, {}));
 }
 
 }  // namespace
@@ -44,7 +34,7 @@ TEST_CASE("arrival times match the single integrator's full-speed travel", "[gre
 }
 
 TEST_CASE("greedy sites keep the FoV separation and the communication range", "[greedy]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   planners::GreedyOptions options;
   options.comm_range = 25.0;
@@ -68,7 +58,7 @@ TEST_CASE("greedy sites keep the FoV separation and the communication range", "[
 
 TEST_CASE("the greedy objective is J of its sites held fixed over the horizon", "[greedy]") {
   // The paper's variant: sites worth their coverage over all of (T0, Tf], independent of starts.
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   planners::GreedyOptions options;
   options.value = planners::GreedyValue::kHorizon;
@@ -96,11 +86,11 @@ TEST_CASE("the greedy objective is J of its sites held fixed over the horizon", 
 }
 
 TEST_CASE("the greedy placement's J is monotone in the number of sites", "[greedy]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
-  auto planner = MakeNamed(context, "greedy");
+  auto planner = planners::testing::MakePlanner(context, "greedy");
   double previous = 0.0;
-  for (int n : {5, 10, 15, 20}) {
+  for (const int n : testing::FullOrSlice<std::vector<int>>({5, 10, 15, 20}, {5, 10})) {
     sim::Scenario condition = scenario;
     condition.sensors.resize(n);
     const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
@@ -114,18 +104,19 @@ TEST_CASE("the greedy placement's J is monotone in the number of sites", "[greed
 }
 
 TEST_CASE("greedy beats random sites on the paper scenario for every seed tried", "[greedy]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
-  auto greedy = MakeNamed(context, "greedy");
+  auto greedy = planners::testing::MakePlanner(context, "greedy");
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlannerEntry* horizon_entry = registry.Find("greedy");
   auto horizon = horizon_entry->make(
       context,
       planners::ValidateParams("greedy", horizon_entry->params, {{"value", "horizon", {}}}));
-  for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
+  for (const std::uint64_t seed :
+       testing::FullOrSlice<std::vector<std::uint64_t>>({1, 2, 3, 4, 5}, {1})) {
     sim::Scenario condition = scenario;
     condition.seed = seed;
-    auto random = MakeNamed(context, "random");
+    auto random = planners::testing::MakePlanner(context, "random");
     const double j_greedy = planners::FlyPlan(context, *greedy, condition).objective;
     const double j_horizon = planners::FlyPlan(context, *horizon, condition).objective;
     const double j_random = planners::FlyPlan(context, *random, condition).objective;
@@ -138,7 +129,7 @@ TEST_CASE("greedy beats random sites on the paper scenario for every seed tried"
 }
 
 TEST_CASE("the greedy planner is deterministic for a seed", "[greedy][determinism]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 11;

@@ -3,29 +3,16 @@
 #include <string>
 
 #include "../../planners/src/potential_planner.hpp"
+#include "planner_test_support.hpp"
+#include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
+using planners::testing::Param;
 
 namespace {
-
-sim::Scenario PaperFig5() {
-  return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
-}
-
-std::unique_ptr<sim::Planner> MakePotential(const planners::PlanningContext& context,
-                                            std::vector<sim::PlannerParam> params = {}) {
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry* entry = registry.Find("potential");
-  REQUIRE(entry != nullptr);
-  return entry->make(context, planners::ValidateParams("potential", entry->params, params));
-}
-
-sim::PlannerParam Param(std::string key, std::string value) {
-  return {std::move(key), std::move(value), {}};
-}
 
 // Smallest hull-to-hull gap over every flown step and pair (negative: interpenetration).
 double MinHullGap(const planners::FlownPlan& flown, const sim::Scenario& scenario) {
@@ -44,17 +31,18 @@ double MinHullGap(const planners::FlownPlan& flown, const sim::Scenario& scenari
 }  // namespace
 
 TEST_CASE("potential-field vehicles never come closer than their hull radii", "[potential]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   // The defaults, and an aggressive setting whose crowd chattered into contact before the
   // per-step approach limit (pd_gain 10, lookahead 8 s).
   const std::vector<std::vector<sim::PlannerParam>> settings = {
       {}, {Param("pd_gain", "10"), Param("lookahead", "8"), Param("goal_range", "0.5")}};
   for (const auto& params : settings) {
-    for (std::uint64_t seed : {1, 2, 3}) {
+    for (const std::uint64_t seed :
+         testing::FullOrSlice<std::vector<std::uint64_t>>({1, 2, 3}, {1})) {
       sim::Scenario condition = scenario;
       condition.seed = seed;
-      auto planner = MakePotential(context, params);
+      auto planner = planners::testing::MakePlanner(context, "potential", params);
       const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
       INFO("seed " << seed << " params " << params.size());
       CHECK(MinHullGap(flown, condition) > 0.0);
@@ -76,7 +64,7 @@ TEST_CASE("potential-field vehicles with momentum keep their hulls apart too", "
   for (std::uint64_t seed : {1, 2, 3, 4}) {
     sim::Scenario condition = scenario;
     condition.seed = seed;
-    auto planner = MakePotential(context);
+    auto planner = planners::testing::MakePlanner(context, "potential");
     const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
     INFO("seed " << seed);
     CHECK(MinHullGap(flown, condition) > 0.0);
@@ -85,12 +73,12 @@ TEST_CASE("potential-field vehicles with momentum keep their hulls apart too", "
 }
 
 TEST_CASE("the potential planner is deterministic for a seed", "[potential][determinism]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 7;
-  auto first = MakePotential(context);
-  auto second = MakePotential(context);
+  auto first = planners::testing::MakePlanner(context, "potential");
+  auto second = planners::testing::MakePlanner(context, "potential");
   const planners::FlownPlan a = planners::FlyPlan(context, *first, condition);
   const planners::FlownPlan b = planners::FlyPlan(context, *second, condition);
   CHECK(a.positions == b.positions);
@@ -101,14 +89,14 @@ TEST_CASE("the potential planner is deterministic for a seed", "[potential][dete
 }
 
 TEST_CASE("the potential field follows the pdf and beats fixed grid sites", "[potential]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlannerEntry* grid = registry.Find("grid");
-  for (std::uint64_t seed : {1, 2}) {
+  for (const std::uint64_t seed : testing::FullOrSlice<std::vector<std::uint64_t>>({1, 2}, {1})) {
     sim::Scenario condition = scenario;
     condition.seed = seed;
-    auto potential = MakePotential(context);
+    auto potential = planners::testing::MakePlanner(context, "potential");
     auto fixed = grid->make(context, planners::ValidateParams("grid", grid->params, {}));
     const double j_potential = planners::FlyPlan(context, *potential, condition).objective;
     const double j_grid = planners::FlyPlan(context, *fixed, condition).objective;
@@ -132,11 +120,12 @@ TEST_CASE("potential parameters are typed and range-checked", "[potential][regis
 }
 
 TEST_CASE("the FoV repulsion gap keeps FoV disks nearly apart", "[potential]") {
-  const sim::Scenario scenario = PaperFig5();
+  const sim::Scenario scenario = planners::testing::PaperScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 4;
-  auto planner = MakePotential(context, {Param("repulsion_gap", "fov")});
+  auto planner =
+      planners::testing::MakePlanner(context, "potential", {Param("repulsion_gap", "fov")});
   const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
   // Uniform starts may overlap at first; once spread, centres stay near r_i + r_l = 10 m apart.
   double closest = 1e300;

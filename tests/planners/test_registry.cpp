@@ -7,7 +7,7 @@
 using namespace trackcover;
 
 namespace {
-sim::PlannerParam Param(std::string key, std::string value) {
+sim::PlannerParam LocatedParam(std::string key, std::string value) {
   return {std::move(key), std::move(value), sim::SourceLocation{"s.yaml", 12, 7}};
 }
 }  // namespace
@@ -57,7 +57,8 @@ TEST_CASE("planner parameters are typed and range-checked", "[registry]") {
   CHECK(defaults.Choice("init") == "grid");
 
   const planners::ParamValues set = planners::ValidateParams(
-      "p", decls, {Param("gain", "2.5"), Param("warm", "true"), Param("init", "greedy")});
+      "p", decls,
+      {LocatedParam("gain", "2.5"), LocatedParam("warm", "true"), LocatedParam("init", "greedy")});
   CHECK(set.Double("gain") == 2.5);
   CHECK(set.Bool("warm"));
   CHECK(set.Choice("init") == "greedy");
@@ -70,13 +71,13 @@ TEST_CASE("planner parameters are typed and range-checked", "[registry]") {
     }
     return std::string("no error");
   };
-  CHECK_THAT(message({Param("gian", "1")}), Catch::Contains("s.yaml:12:7") &&
-                                                Catch::Contains("no parameter 'gian'") &&
-                                                Catch::Contains("gain (number"));
-  CHECK_THAT(message({Param("gain", "fast")}), Catch::Contains("expected a number"));
-  CHECK_THAT(message({Param("gain", "11")}), Catch::Contains("<= 10"));
-  CHECK_THAT(message({Param("iterations", "2.5")}), Catch::Contains("expected an integer"));
-  CHECK_THAT(message({Param("iterations", "0")}), Catch::Contains(">= 1"));
-  CHECK_THAT(message({Param("warm", "yes")}), Catch::Contains("true or false"));
-  CHECK_THAT(message({Param("init", "vim")}), Catch::Contains("one of grid greedy"));
+  CHECK_THAT(message({LocatedParam("gian", "1")}), Catch::Contains("s.yaml:12:7") &&
+                                                       Catch::Contains("no parameter 'gian'") &&
+                                                       Catch::Contains("gain (number"));
+  CHECK_THAT(message({LocatedParam("gain", "fast")}), Catch::Contains("expected a number"));
+  CHECK_THAT(message({LocatedParam("gain", "11")}), Catch::Contains("<= 10"));
+  CHECK_THAT(message({LocatedParam("iterations", "2.5")}), Catch::Contains("expected an integer"));
+  CHECK_THAT(message({LocatedParam("iterations", "0")}), Catch::Contains(">= 1"));
+  CHECK_THAT(message({LocatedParam("warm", "yes")}), Catch::Contains("true or false"));
+  CHECK_THAT(message({LocatedParam("init", "vim")}), Catch::Contains("one of grid greedy"));
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "planner_test_support.hpp"
+#include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/montecarlo.hpp"
 #include "trackcover/planners/params.hpp"
@@ -10,6 +12,7 @@
 #include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
+using planners::testing::Param;
 
 namespace {
 
@@ -53,10 +56,6 @@ planners::FlownPlan Fly(const sim::Scenario& scenario, const std::string& planne
   return planners::FlyPlan(context, *p, with_planner);
 }
 
-sim::PlannerParam Param(std::string key, std::string value) {
-  return {std::move(key), std::move(value), {"test", 0, 0}};
-}
-
 }  // namespace
 
 TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
@@ -88,10 +87,15 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
 }
 
 // Two independent solvers of the same problem (issue 4: within 2%); both start from u = 0.
+// Under the sanitizers on a coarser grid: MUMPS's per-solve buffers, each mapped and poisoned by
+// ASan, grow with K.
 TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
-  const planners::FlownPlan vim = Fly(scenario, "vim", {Param("init", "zero")});
-  const planners::FlownPlan direct = Fly(scenario, "direct", {Param("init", "zero")});
+  const std::string steps = testing::FullOrSlice<std::string>("100", "25");
+  const planners::FlownPlan vim =
+      Fly(scenario, "vim", {Param("init", "zero"), Param("steps", steps)});
+  const planners::FlownPlan direct =
+      Fly(scenario, "direct", {Param("init", "zero"), Param("steps", steps)});
   INFO("vim " << vim.objective << " direct " << direct.objective);
   CHECK(vim.objective == Approx(direct.objective).epsilon(0.02));
   CHECK(vim.max_separation_violation <= 1e-3);
@@ -118,11 +122,14 @@ TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[vi
 // tried, VIM with its defaults ends above every baseline, and keeps the FoVs apart.
 TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper]") {
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  for (const char* file : {"paper_fig5.yaml", "paper_fig4.yaml"}) {
-    const sim::Scenario base =
-        sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + file);
+  const std::vector<std::string> files = testing::FullOrSlice<std::vector<std::string>>(
+      {"paper_fig5.yaml", "paper_fig4.yaml"}, {"paper_fig4.yaml"});
+  const std::vector<std::uint64_t> seeds =
+      testing::FullOrSlice<std::vector<std::uint64_t>>({11, 12}, {11});
+  for (const std::string& file : files) {
+    const sim::Scenario base = planners::testing::PaperScenario(file);
     const planners::PlanningContext context(base);
-    for (const std::uint64_t seed : {11u, 12u}) {
+    for (const std::uint64_t seed : seeds) {
       const auto fly = [&](const std::string& name) {
         const sim::Scenario condition = planners::ConditionScenario(base, name, seed);
         const planners::PlannerEntry& entry = *registry.Find(name);
@@ -150,13 +157,15 @@ TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper
 TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]") {
   // One iteration of one round: far from converged, and the separation weight has barely
   // started, so the optimiser's plan may well be worse than greedy's; the flown plan never is.
-  sim::Scenario scenario =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  sim::Scenario scenario = planners::testing::PaperScenario();
   scenario.seed = 11;
-  const planners::FlownPlan vim =
-      Fly(scenario, "vim",
-          {Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
-  const planners::FlownPlan greedy = Fly(scenario, "greedy");
+  const planners::PlanningContext context(scenario);  // one precomputation for both
+  const auto short_vim = planners::testing::MakePlanner(
+      context, "vim",
+      {Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
+  const planners::FlownPlan vim = planners::FlyPlan(context, *short_vim, scenario);
+  const auto greedy_planner = planners::testing::MakePlanner(context, "greedy");
+  const planners::FlownPlan greedy = planners::FlyPlan(context, *greedy_planner, scenario);
   INFO("vim " << vim.objective << ", greedy " << greedy.objective);
   CHECK(vim.objective >= greedy.objective);
 }

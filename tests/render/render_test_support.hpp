@@ -1,7 +1,11 @@
 #pragma once
 // Small fixtures shared by the render tests: a hand-made mission record and pixel helpers.
+#include <unistd.h>
+
 #include <Eigen/Core>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "trackcover/render/color.hpp"
 #include "trackcover/render/image.hpp"
@@ -52,6 +56,16 @@ inline float Luma(const Rgba& c) {
 inline bool Near(const Rgba& a, const Rgba& b, float tolerance = 3.0f / 255.0f) {
   return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
          std::abs(a.b - b.b) <= tolerance;
+}
+
+// A fresh directory under the system's temporary one, per test process and name.
+inline std::filesystem::path TempDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("trackcover_test_render_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace trackcover::render::testing

@@ -19,15 +19,6 @@ using namespace trackcover::render;
 
 namespace {
 
-std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("trackcover_test_render_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 FrameState OneVehicle(Eigen::Vector2d position, bool detecting) {
   FrameState s;
   s.scenario = "unit";
@@ -124,7 +115,7 @@ TEST_CASE("PNG frames have the right size and row order", "[render][gl][png]") {
   scene.background = Hex(0x000000);
   scene.Add(FilledRect{{0, 0, 8, 6}, Hex(0xff0000)});                              // top-left
   scene.Add(FilledRect{{w - 8.0f, h - 6.0f, w * 1.0f, h * 1.0f}, Hex(0x0000ff)});  // bottom-right
-  const std::filesystem::path dir = TempDir("png");
+  const std::filesystem::path dir = testing::TempDir("png");
   WritePng(dir / "frame.png", renderer.Render(scene));
   const Image png = ReadPng(dir / "frame.png");
   REQUIRE(png.width == w);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "render_test_support.hpp"
 #include "trackcover/render/offscreen_renderer.hpp"
 #include "trackcover/render/video_encoder.hpp"
 
@@ -15,15 +16,6 @@ using namespace trackcover::render;
 using Catch::Matchers::Contains;
 
 namespace {
-
-std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("trackcover_test_video_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 std::string Run(const std::string& command) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
@@ -47,7 +39,7 @@ Scene MovingMarker(int w, int h, int frame) {
 
 TEST_CASE("an MP4 of N frames probes as h264 with N frames", "[render][video]") {
   const int w = 160, h = 120, n = 12;
-  const std::filesystem::path dir = TempDir("ok");
+  const std::filesystem::path dir = testing::TempDir("ok");
   OffscreenRenderer renderer(w, h);
   VideoOptions options;
   options.width = w;
@@ -68,7 +60,7 @@ TEST_CASE("an MP4 of N frames probes as h264 with N frames", "[render][video]") 
 }
 
 TEST_CASE("ffmpeg's own error is reported and nothing is left", "[render][video]") {
-  const std::filesystem::path dir = TempDir("fail");
+  const std::filesystem::path dir = testing::TempDir("fail");
   VideoOptions options;
   options.width = 64;
   options.height = 48;
@@ -86,7 +78,7 @@ TEST_CASE("ffmpeg's own error is reported and nothing is left", "[render][video]
 }
 
 TEST_CASE("bad video options and a missing ffmpeg are refused up front", "[render][video]") {
-  const std::filesystem::path dir = TempDir("bad");
+  const std::filesystem::path dir = testing::TempDir("bad");
   VideoOptions odd;
   odd.width = 65;
   odd.height = 48;

@@ -58,13 +58,14 @@ ControlProblem::ControlProblem(const sim::Scenario& scenario,
         if (required >= full) break;
         ramp.push_back(required);
       }
+      ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
     }
   }
 }
 
 double ControlProblem::Required(int m, int i, int l) const {
   const double full = radii_[i] + radii_[l];
-  if (ramps_.empty()) return full;
+  if (m >= ramp_rows_) return full;
   const auto it = ramps_.find(static_cast<std::uint64_t>(i) * n_ + l);
   if (it == ramps_.end() || m >= static_cast<int>(it->second.size())) return full;
   return it->second[m];
@@ -188,8 +189,11 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
       const int i = std::min(order[a], order[b]);
       const int l = std::max(order[a], order[b]);
       if (row[order[b]].x() - row[order[a]].x() > reach_max) break;
-      const double reach = Required(m, i, l) + slack;
+      // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
       const double d2 = (row[i] - row[l]).squaredNorm();
+      const double full = radii_[i] + radii_[l] + slack;
+      if (d2 >= full * full) continue;
+      const double reach = Required(m, i, l) + slack;
       if (d2 >= reach * reach) continue;
       f(i, l, d2);
     }

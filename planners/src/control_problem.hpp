@@ -107,6 +107,7 @@ class ControlProblem {
   std::vector<std::vector<sim::DiscreteDynamics>> partial_;  // [i][j]: over (j + 1) / h of a step
   // Required distance per row while a pair that starts too close parts; key i * n + l.
   std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
+  int ramp_rows_ = 0;  // the longest ramp: every pair keeps r_i + r_l from this row on
   const sim::FastCoverage& coverage_;
   // Evaluate's buffers, kept between calls: they exceed glibc's mmap threshold, so fresh ones
   // cost a map, page faults and zeroing every call. So one problem serves one thread at a time.

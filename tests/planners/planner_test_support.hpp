@@ -12,7 +12,8 @@
 
 namespace trackcover::planners::testing {
 
-inline sim::Scenario PaperScenario(const std::string& file = "paper_fig5.yaml") {
+// A shipped scenario file (scenarios/), paper_fig5 unless told.
+inline sim::Scenario ShippedScenario(const std::string& file = "paper_fig5.yaml") {
   return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + file);
 }
 

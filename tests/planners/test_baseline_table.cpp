@@ -158,7 +158,7 @@ std::vector<std::size_t> PrintBest(const char* title, const std::vector<Setting>
 }  // namespace
 
 TEST_CASE("potential gains tuned on seeds disjoint from the reported ones", "[.tuning]") {
-  const planners::PlanningContext context(planners::testing::PaperScenario());
+  const planners::PlanningContext context(planners::testing::ShippedScenario());
   for (const std::string gap : {"hull", "fov"}) {
     std::printf("repulsion_gap %s\n", gap.c_str());
     // Stage 1: a coarse grid on tuning seeds 101-105.
@@ -185,7 +185,7 @@ TEST_CASE("potential gains tuned on seeds disjoint from the reported ones", "[.t
 }
 
 TEST_CASE("baseline J on paper_fig5 through FlyPlan", "[.baselines]") {
-  const planners::PlanningContext context(planners::testing::PaperScenario());
+  const planners::PlanningContext context(planners::testing::ShippedScenario());
   const std::vector<Setting> settings = {
       {"potential", "potential", {}},
       // With the gains tuned for the FoV gap ("[.tuning]", stage 3).

@@ -8,8 +8,6 @@
 #include "planner_test_support.hpp"
 #include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
-#include "trackcover/planners/registry.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
 
@@ -34,7 +32,7 @@ TEST_CASE("arrival times match the single integrator's full-speed travel", "[gre
 }
 
 TEST_CASE("greedy sites keep the FoV separation and the communication range", "[greedy]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   planners::GreedyOptions options;
   options.comm_range = 25.0;
@@ -58,7 +56,7 @@ TEST_CASE("greedy sites keep the FoV separation and the communication range", "[
 
 TEST_CASE("the greedy objective is J of its sites held fixed over the horizon", "[greedy]") {
   // The paper's variant: sites worth their coverage over all of (T0, Tf], independent of starts.
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   planners::GreedyOptions options;
   options.value = planners::GreedyValue::kHorizon;
@@ -86,7 +84,7 @@ TEST_CASE("the greedy objective is J of its sites held fixed over the horizon", 
 }
 
 TEST_CASE("the greedy placement's J is monotone in the number of sites", "[greedy]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   auto planner = planners::testing::MakePlanner(context, "greedy");
   double previous = 0.0;
@@ -104,14 +102,11 @@ TEST_CASE("the greedy placement's J is monotone in the number of sites", "[greed
 }
 
 TEST_CASE("greedy beats random sites on the paper scenario for every seed tried", "[greedy]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   auto greedy = planners::testing::MakePlanner(context, "greedy");
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry* horizon_entry = registry.Find("greedy");
-  auto horizon = horizon_entry->make(
-      context,
-      planners::ValidateParams("greedy", horizon_entry->params, {{"value", "horizon", {}}}));
+  auto horizon = planners::testing::MakePlanner(context, "greedy",
+                                                {planners::testing::Param("value", "horizon")});
   for (const std::uint64_t seed :
        testing::FullOrSlice<std::vector<std::uint64_t>>({1, 2, 3, 4, 5}, {1})) {
     sim::Scenario condition = scenario;
@@ -129,7 +124,7 @@ TEST_CASE("greedy beats random sites on the paper scenario for every seed tried"
 }
 
 TEST_CASE("the greedy planner is deterministic for a seed", "[greedy][determinism]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 11;

@@ -7,7 +7,6 @@
 #include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
 using planners::testing::Param;
@@ -31,7 +30,7 @@ double MinHullGap(const planners::FlownPlan& flown, const sim::Scenario& scenari
 }  // namespace
 
 TEST_CASE("potential-field vehicles never come closer than their hull radii", "[potential]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   // The defaults, and an aggressive setting whose crowd chattered into contact before the
   // per-step approach limit (pd_gain 10, lookahead 8 s).
@@ -58,8 +57,7 @@ TEST_CASE("potential-field vehicles never come closer than their hull radii", "[
 
 TEST_CASE("potential-field vehicles with momentum keep their hulls apart too", "[potential]") {
   // Double integrators: the gaps are measured less the stopping distance (Ge & Cui's rho_m).
-  const sim::Scenario scenario = sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
-                                                       "/scenarios/double_integrator.yaml");
+  const sim::Scenario scenario = planners::testing::ShippedScenario("double_integrator.yaml");
   const planners::PlanningContext context(scenario);
   for (std::uint64_t seed : {1, 2, 3, 4}) {
     sim::Scenario condition = scenario;
@@ -73,7 +71,7 @@ TEST_CASE("potential-field vehicles with momentum keep their hulls apart too", "
 }
 
 TEST_CASE("the potential planner is deterministic for a seed", "[potential][determinism]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 7;
@@ -89,15 +87,13 @@ TEST_CASE("the potential planner is deterministic for a seed", "[potential][dete
 }
 
 TEST_CASE("the potential field follows the pdf and beats fixed grid sites", "[potential]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry* grid = registry.Find("grid");
   for (const std::uint64_t seed : testing::FullOrSlice<std::vector<std::uint64_t>>({1, 2}, {1})) {
     sim::Scenario condition = scenario;
     condition.seed = seed;
     auto potential = planners::testing::MakePlanner(context, "potential");
-    auto fixed = grid->make(context, planners::ValidateParams("grid", grid->params, {}));
+    auto fixed = planners::testing::MakePlanner(context, "grid");
     const double j_potential = planners::FlyPlan(context, *potential, condition).objective;
     const double j_grid = planners::FlyPlan(context, *fixed, condition).objective;
     INFO("seed " << seed << ": potential " << j_potential << ", grid " << j_grid);
@@ -120,7 +116,7 @@ TEST_CASE("potential parameters are typed and range-checked", "[potential][regis
 }
 
 TEST_CASE("the FoV repulsion gap keeps FoV disks nearly apart", "[potential]") {
-  const sim::Scenario scenario = planners::testing::PaperScenario();
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
   const planners::PlanningContext context(scenario);
   sim::Scenario condition = scenario;
   condition.seed = 4;

@@ -127,7 +127,7 @@ TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper
   const std::vector<std::uint64_t> seeds =
       testing::FullOrSlice<std::vector<std::uint64_t>>({11, 12}, {11});
   for (const std::string& file : files) {
-    const sim::Scenario base = planners::testing::PaperScenario(file);
+    const sim::Scenario base = planners::testing::ShippedScenario(file);
     const planners::PlanningContext context(base);
     for (const std::uint64_t seed : seeds) {
       const auto fly = [&](const std::string& name) {
@@ -157,7 +157,7 @@ TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper
 TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]") {
   // One iteration of one round: far from converged, and the separation weight has barely
   // started, so the optimiser's plan may well be worse than greedy's; the flown plan never is.
-  sim::Scenario scenario = planners::testing::PaperScenario();
+  sim::Scenario scenario = planners::testing::ShippedScenario();
   scenario.seed = 11;
   const planners::PlanningContext context(scenario);  // one precomputation for both
   const auto short_vim = planners::testing::MakePlanner(

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "box_quasi_newton.hpp"
 
@@ -170,11 +171,22 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
   return result;
 }
 
+bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
+                double max_violation) {
+  const auto rank = [&](const ProblemValue& v) {
+    const bool separated = v.max_violation <= max_violation;
+    const bool no_worse = v.coverage >= start.coverage &&
+                          v.max_violation <= std::max(start.max_violation, max_violation);
+    return std::tuple(no_worse, separated, v.coverage);
+  };
+  return rank(run) > rank(other);
+}
+
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
-  const double start_coverage = problem.Evaluate(initial, SeparationMultipliers{}).coverage;
+  const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
   VimResult result = RunVimOnce(problem, initial, settings);
   const bool separated = result.value.max_violation <= settings.max_violation;
-  if (settings.restart_rho <= 0.0 || (separated && result.value.coverage >= start_coverage)) {
+  if (settings.restart_rho <= 0.0 || (separated && result.value.coverage >= start.coverage)) {
     return result;
   }
   // Coverage first stacked the sensors where parting them costs more than it won (many sensors
@@ -182,10 +194,8 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   VimSettings apart = settings;
   apart.initial_rho = settings.restart_rho;
   VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
-  const bool restarted_separated = restarted.value.max_violation <= settings.max_violation;
   const bool take_restart =
-      restarted_separated > separated ||
-      (restarted_separated == separated && restarted.value.coverage > result.value.coverage);
+      RanksAbove(restarted.value, result.value, start, settings.max_violation);
   // The account covers both runs: histories one after the other, iterations summed.
   VimResult combined = take_restart ? restarted : result;
   combined.iterations = result.iterations + restarted.iterations;
@@ -201,8 +211,8 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   combined.control_change_history =
       joined(result.control_change_history, restarted.control_change_history);
   combined.round_starts = result.round_starts;
-  for (const int start : restarted.round_starts) {
-    combined.round_starts.push_back(start + static_cast<int>(result.merit_history.size()));
+  for (const int round_start : restarted.round_starts) {
+    combined.round_starts.push_back(round_start + static_cast<int>(result.merit_history.size()));
   }
   return combined;
 }

@@ -60,6 +60,12 @@ struct VimResult {
 // One augmented-Lagrangian run from `initial` at settings.initial_rho.
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
                      const VimSettings& settings);
+// Which of two runs from `start` RunVim keeps: ranked by being no worse than the start in J and
+// in separation, then by being separated (max_violation), then by J. A baseline's start may
+// itself cross FoVs (at n = 200 greedy's transits overlap by ~100 m^2): a run that keeps its J
+// and cuts that to a few m^2 beats both the start and a separated run that ends below it.
+bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
+                double max_violation);
 // RunVimOnce, and the restart described at VimSettings::restart_rho.
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings);
 

@@ -9,6 +9,7 @@
 #include "box_quasi_newton.hpp"
 #include "control_problem.hpp"
 #include "trackcover/planners/context.hpp"
+#include "vim_optimizer.hpp"
 
 using namespace trackcover;
 
@@ -151,4 +152,28 @@ TEST_CASE("the box quasi-Newton solver meets the optimality conditions of a conv
   const Eigen::VectorXd free_solution = q.ldlt().solve(b);
   CHECK(free_solution.cwiseAbs().maxCoeff() > 1.0);
   for (std::size_t j = 1; j < r.history.size(); ++j) CHECK(r.history[j] <= r.history[j - 1]);
+}
+
+TEST_CASE("vim keeps the run that is no worse than its start, then the separated one", "[vim]") {
+  const auto value = [](double coverage, double violation) {
+    planners::ProblemValue v;
+    v.coverage = coverage;
+    v.max_violation = violation;
+    return v;
+  };
+  constexpr double kTolerance = 1e-3;
+  // n = 200 on paper_fig5: greedy's transits cross (100 m^2); the coverage-first run parts the
+  // sensors but ends below the start, the restart keeps more J and cuts the overlap to 3.7 m^2.
+  const planners::ProblemValue crossing_start = value(0.37, 100.0);
+  CHECK(planners::RanksAbove(value(0.50, 3.7), value(0.26, 0.0), crossing_start, kTolerance));
+  CHECK_FALSE(planners::RanksAbove(value(0.26, 0.0), value(0.50, 3.7), crossing_start, kTolerance));
+  // A separated start: an overlapping run is worse than it, so the separated one wins even
+  // below the start (and the planner then flies the start).
+  const planners::ProblemValue apart_start = value(0.37, 0.0);
+  CHECK(planners::RanksAbove(value(0.26, 0.0), value(0.50, 3.7), apart_start, kTolerance));
+  // Both no worse and both separated: the higher J.
+  CHECK(planners::RanksAbove(value(0.45, 0.0), value(0.40, 0.0), apart_start, kTolerance));
+  CHECK_FALSE(planners::RanksAbove(value(0.40, 0.0), value(0.45, 0.0), apart_start, kTolerance));
+  // Within the tolerance counts as separated.
+  CHECK(planners::RanksAbove(value(0.40, 5e-4), value(0.39, 0.0), apart_start, kTolerance));
 }

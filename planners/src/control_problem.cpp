@@ -193,9 +193,9 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
       const double d2 = (row[i] - row[l]).squaredNorm();
       const double full = radii_[i] + radii_[l] + slack;
       if (d2 >= full * full) continue;
-      const double reach = Required(m, i, l) + slack;
-      if (d2 >= reach * reach) continue;
-      f(i, l, d2);
+      const double required = Required(m, i, l);
+      if (d2 >= (required + slack) * (required + slack)) continue;
+      f(i, l, d2, required);
     }
   }
 }
@@ -206,9 +206,8 @@ double ControlProblem::MaxViolation(const ControlPlan& u) const {
   std::vector<int> order;
   double worst = 0.0;
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    ForNearPairs(m, &fine[m * n_], 0.0, order, [&](int i, int l, double d2) {
-      const double r = Required(m, i, l);
-      worst = std::max(worst, r * r - d2);
+    ForNearPairs(m, &fine[m * n_], 0.0, order, [&](int, int, double d2, double required) {
+      worst = std::max(worst, required * required - d2);
     });
   }
   return worst;
@@ -231,10 +230,10 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   if (want_grad) g.resize(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
   // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin of
   // touching, plus every pair that still carries a multiplier. Weighted like a coverage term.
-  auto add_pair = [&](int m, int i, int l, double gamma) {
+  auto add_pair = [&](int m, int i, int l, double required, double gamma) {
     const Eigen::Vector2d apart = at(m, i) - at(m, l);
     const double d = apart.norm();
-    const double gap = Required(m, i, l) + mult.margin - d;
+    const double gap = required + mult.margin - d;
     const double active = std::max(0.0, gamma + mult.rho * gap);
     value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho * h);
     if (want_grad && active > 0.0) {
@@ -261,16 +260,17 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   std::vector<int> order;
   for (int m = 0; m < rows; ++m) {
     ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, order,
-                 [&](int i, int l, double d2) {
-                   const double r = Required(m, i, l);
-                   value.max_violation = std::max(value.max_violation, r * r - d2);
-                   if (penalised && !mult.gamma.contains(Key(m, i, l))) add_pair(m, i, l, 0.0);
+                 [&](int i, int l, double d2, double required) {
+                   value.max_violation = std::max(value.max_violation, required * required - d2);
+                   if (penalised && !mult.gamma.contains(Key(m, i, l))) {
+                     add_pair(m, i, l, required, 0.0);
+                   }
                  });
   }
   if (penalised) {
     for (const auto& [key, gamma] : mult.gamma) {
-      const int m = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
-      add_pair(m, static_cast<int>((key / n_) % n_), static_cast<int>(key % n_), gamma);
+      const auto [m, i, l] = Unkey(key);
+      add_pair(m, i, l, Required(m, i, l), gamma);
     }
   }
   value.coverage *= inv_k;
@@ -307,13 +307,12 @@ void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultiplie
     return Required(m, i, l) + mult.margin - (fine[m * n_ + i] - fine[m * n_ + l]).norm();
   };
   for (auto& [key, gamma] : mult.gamma) {
-    const int m = static_cast<int>(key / (static_cast<std::uint64_t>(n_) * n_));
-    gamma = std::max(0.0, gamma + mult.rho * gap(m, static_cast<int>((key / n_) % n_),
-                                                 static_cast<int>(key % n_)));
+    const auto [m, i, l] = Unkey(key);
+    gamma = std::max(0.0, gamma + mult.rho * gap(m, i, l));
   }
   std::vector<int> order;
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    ForNearPairs(m, &fine[m * n_], mult.margin, order, [&](int i, int l, double) {
+    ForNearPairs(m, &fine[m * n_], mult.margin, order, [&](int i, int l, double, double) {
       mult.gamma.try_emplace(Key(m, i, l), mult.rho * gap(m, i, l));
     });
   }

@@ -83,8 +83,9 @@ class ControlProblem {
   double Alpha() const { return alpha_; }
 
  private:
-  // Calls f(i, l, d2) for every pair whose FoVs are within `slack` metres of touching, d2 the
-  // squared distance of the sensors, at separation-time row m; `order` is scratch space.
+  // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
+  // touching at separation-time row m: d2 the sensors' squared distance, required what
+  // Required(m, i, l) returns; `order` is scratch space.
   template <typename F>
   void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, std::vector<int>& order,
                     F&& f) const;
@@ -92,6 +93,14 @@ class ControlProblem {
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
   std::uint64_t Key(int k, int i, int l) const {
     return (static_cast<std::uint64_t>(k) * n_ + i) * n_ + l;
+  }
+  struct PairRow {
+    int m, i, l;
+  };
+  PairRow Unkey(std::uint64_t key) const {
+    const auto n = static_cast<std::uint64_t>(n_);
+    return {static_cast<int>(key / (n * n)), static_cast<int>((key / n) % n),
+            static_cast<int>(key % n)};
   }
 
   int n_;

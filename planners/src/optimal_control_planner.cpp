@@ -134,7 +134,8 @@ double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
 
 ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                         std::span<const Eigen::VectorXd> states,
-                                        int first_plan_step, ControlPlan initial) {
+                                        int first_plan_step, ControlPlan initial,
+                                        double* planned_j) {
   const sim::FastCoverage& coverage = context_.UniformTimeCoverage(plan_steps_);
   const ControlProblem problem(scenario, states, coverage, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
@@ -151,17 +152,14 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   const int from_step = first_plan_step * hold_;
   const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
   const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
-  const double start_violation = problem.MaxViolation(initial);
-  const double final_violation = problem.MaxViolation(result.controls);
   // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
   // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
   // violation is what max_constraint_violation reports.
-  if (final_j < start_j) {
-    report_.max_constraint_violation = start_violation;
-    return initial;
-  }
-  report_.max_constraint_violation = final_violation;
-  return result.controls;
+  const bool keep_start = final_j < start_j;
+  if (planned_j) *planned_j = keep_start ? start_j : final_j;
+  ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
+  report_.max_constraint_violation = problem.MaxViolation(flown);
+  return flown;
 }
 
 void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
@@ -172,13 +170,13 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   const auto own = std::chrono::steady_clock::now();
   scenario_ = scenario;
   report_ = {};
-  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states));
+  double planned_j = 0.0;
+  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states), &planned_j);
   tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
   // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
   // baseline's own world-step controls are the start VIM must not end below.
   if (!baseline_world_controls_.empty() &&
-      WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) >
-          WorldObjective(scenario, initial_states, 0, plan_, hold_)) {
+      WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
   }
   report_.plan_seconds =

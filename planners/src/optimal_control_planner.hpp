@@ -48,8 +48,9 @@ class OptimalControlPlanner : public sim::Planner {
   // J of a plan flown without contacts, at the world's steps from `from_step` to K.
   double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                         int from_step, const ControlPlan& plan, int hold) const;
+  // The better of `initial` and the optimiser's plan by WorldObjective; its J in *planned_j.
   ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
-                   int first_plan_step, ControlPlan initial);
+                   int first_plan_step, ControlPlan initial, double* planned_j = nullptr);
 
   std::string name_;
   const PlanningContext& context_;

@@ -1,7 +1,9 @@
 #pragma once
 // Shared by the planner tests: the paper scenarios, planner parameters and registry look-ups.
+#include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,26 @@ inline sim::Scenario ShippedScenario(const std::string& file = "paper_fig5.yaml"
 
 inline sim::PlannerParam Param(std::string key, std::string value) {
   return {std::move(key), std::move(value), {"test", 0, 0}};
+}
+
+// A 200 m square, dt = 0.1 s, no sensors yet, and one target that barely moves: x1 ~ N(mean,
+// variance I), any heading, speed uniform in [0, max_speed] over (0, tf].
+inline sim::Scenario StillTargetScenario(const Eigen::Vector2d& mean, double variance,
+                                         double max_speed, double tf) {
+  sim::Scenario s;
+  s.region = {0.0, 200.0, 0.0, 200.0};
+  s.t0 = 0.0;
+  s.tf = tf;
+  s.time_step = 0.1;
+  s.target.initial_mean = mean;
+  s.target.initial_covariance = variance * Eigen::Matrix2d::Identity();
+  sim::ManeuverInterval still;
+  still.start = 0.0;
+  still.end = tf;
+  still.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
+  still.speed = sim::ScalarDistribution::Uniform(0.0, max_speed);
+  s.target.intervals = {still};
+  return s;
 }
 
 // A registered planner with its parameters validated as a scenario's would be.

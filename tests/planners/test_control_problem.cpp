@@ -3,11 +3,11 @@
 // against the optimality conditions of a convex problem.
 #include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
-#include <numbers>
 #include <random>
 
 #include "box_quasi_newton.hpp"
 #include "control_problem.hpp"
+#include "planner_test_support.hpp"
 #include "trackcover/planners/context.hpp"
 #include "vim_optimizer.hpp"
 
@@ -18,20 +18,8 @@ namespace {
 // Three sensors within reach of one another, far (>= 60 sigma) from a still target, so P_d is
 // exactly zero and Phi is the smooth control cost and separation penalty alone.
 sim::Scenario CrowdedScenario(const sim::VehicleDynamics& dynamics) {
-  sim::Scenario s;
+  sim::Scenario s = planners::testing::StillTargetScenario({150.0, 150.0}, 1.0, 0.01, 4.0);
   s.name = "crowded";
-  s.region = {0.0, 200.0, 0.0, 200.0};
-  s.t0 = 0.0;
-  s.tf = 4.0;
-  s.time_step = 0.1;
-  s.target.initial_mean = {150.0, 150.0};
-  s.target.initial_covariance = Eigen::Matrix2d::Identity();
-  sim::ManeuverInterval still;
-  still.start = 0.0;
-  still.end = 4.0;
-  still.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
-  still.speed = sim::ScalarDistribution::Uniform(0.0, 0.01);
-  s.target.intervals = {still};
   for (const Eigen::Vector2d& p :
        {Eigen::Vector2d(30, 30), Eigen::Vector2d(36, 31), Eigen::Vector2d(33, 37)}) {
     sim::SensorSpec sensor;

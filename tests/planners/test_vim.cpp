@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <numbers>
 
 #include "planner_test_support.hpp"
 #include "support/workload.hpp"
@@ -20,21 +19,9 @@ namespace {
 // so the optimum is to fly there as fast as the bounds allow and stay. Starts are within
 // r + 3.5 sigma of the mean: the objective is local, and farther out its gradient is zero.
 sim::Scenario StaticTargetScenario(std::vector<Eigen::Vector2d> starts) {
-  sim::Scenario s;
+  sim::Scenario s = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 20.0);
   s.name = "static_target";
   s.seed = 1;
-  s.region = {0.0, 200.0, 0.0, 200.0};
-  s.t0 = 0.0;
-  s.tf = 20.0;
-  s.time_step = 0.1;
-  s.target.initial_mean = {100.0, 100.0};
-  s.target.initial_covariance = 4.0 * Eigen::Matrix2d::Identity();
-  sim::ManeuverInterval interval;
-  interval.start = 0.0;
-  interval.end = 20.0;
-  interval.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
-  interval.speed = sim::ScalarDistribution::Uniform(0.0, 0.05);
-  s.target.intervals = {interval};
   for (const Eigen::Vector2d& p : starts) {
     sim::SensorSpec sensor;
     sensor.fov_radius = 5.0;

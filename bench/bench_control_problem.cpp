@@ -22,8 +22,8 @@ void BM_PhiAndGradient(benchmark::State& state) {
   const planners::PlanningContext context(scenario);
   std::vector<Eigen::VectorXd> starts;
   for (const Eigen::Vector2d& p : sim::InitialPositions(scenario, 1)) starts.push_back(p);
-  const planners::ControlProblem problem(scenario, starts, context.UniformTimeCoverage(steps), 0,
-                                         steps, 1e-4, scenario.NumSteps() / steps);
+  const planners::ControlProblem problem(context, scenario, starts, steps, 0, steps, 1e-4,
+                                         scenario.NumSteps() / steps);
   // Every sensor heads for the belief's start at full speed: a plan with coverage and contacts.
   planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(scenario.NumSensors()));
   for (int i = 0; i < scenario.NumSensors(); ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
@@ -117,6 +118,41 @@ BENCHMARK(BM_FastObjective)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->Repetitions(5)
+    ->ComputeStatistics("min", Min);
+
+// The same sums through the coverage field of r = 5 m (planners' P_d: one bicubic look-up per
+// sensor and time); its tables are built once, outside the timing, and reported.
+void BM_FieldObjective(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const sim::FastCoverage& fast = Fast();
+  const double r = Paper().sensors.front().fov_radius;
+  const sim::CoverageField field(fast, r, 1);
+  const sim::NetworkPositions positions = Network(n, fast.Times());
+  double j = 0.0;
+  for (auto _ : state) {
+    double total = 0.0;
+    for (int k = 0; k < fast.NumTimes(); ++k) {
+      for (int i = 0; i < n; ++i) {
+        Eigen::Vector2d g;
+        total += field.Pd(k, positions[k][i], &g);
+        benchmark::DoNotOptimize(g);
+      }
+    }
+    j = total / fast.NumTimes();
+  }
+  state.counters["J"] = j;
+  state.counters["ns_per_Pd"] = benchmark::Counter(
+      static_cast<double>(n) * fast.NumTimes(),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["build_s"] = field.PrecomputeSeconds();
+  state.counters["memory_MB"] = static_cast<double>(field.MemoryBytes()) / 1e6;
+}
+BENCHMARK(BM_FieldObjective)
+    ->Arg(20)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10)
+    ->Repetitions(15)
     ->ComputeStatistics("min", Min);
 
 // One P_d with its gradient at the default grid, cycling over points in all five intervals

@@ -19,6 +19,7 @@ add_library(trackcover_sim
   src/coverage_cone.cpp
   src/coverage_exact.cpp
   src/coverage_fast.cpp
+  src/coverage_field.cpp
   src/coverage_kernel.cpp
   src/coverage_marginal.cpp
   src/coverage_model.cpp

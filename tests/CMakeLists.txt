@@ -57,6 +57,7 @@ catch_discover_tests(test_render)
 
 add_executable(test_coverage
   coverage/test_belief.cpp
+  coverage/test_coverage_field.cpp
   coverage/test_cone_integral.cpp
   coverage/test_edge_cases.cpp
   coverage/test_exact_vs_sampling.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "trackcover/sim/resources.hpp"
 
@@ -36,6 +37,17 @@ const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
     slot = std::make_unique<sim::FastCoverage>(model, std::move(times), threads_);
   }
   return *slot;
+}
+
+const sim::CoverageField& PlanningContext::CoverageField(int steps, double r) const {
+  const sim::FastCoverage& coverage = UniformTimeCoverage(steps);
+  // The radius's exact bits name it: sensors of one radius share a field.
+  std::string key = "coverage_field:" + std::to_string(steps) + ":";
+  key.append(reinterpret_cast<const char*>(&r), sizeof r);
+  return *Shared<sim::CoverageField>(key, [&] {
+    sim::CheckCoverageField(scenario_, steps, sim::CoverageField::EstimateBytes(coverage, r));
+    return std::make_shared<const sim::CoverageField>(coverage, r, threads_);
+  });
 }
 
 std::shared_ptr<const void> PlanningContext::SharedTable(

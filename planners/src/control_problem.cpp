@@ -3,25 +3,25 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace trackcover::planners {
 
-ControlProblem::ControlProblem(const sim::Scenario& scenario,
-                               std::span<const Eigen::VectorXd> initial_states,
-                               const sim::FastCoverage& coverage, int first_step, int steps,
-                               double alpha, int separation_substeps)
+ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
+                               std::span<const Eigen::VectorXd> initial_states, int grid_steps,
+                               int first_step, int steps, double alpha, int separation_substeps)
     : n_(scenario.NumSensors()),
       steps_(steps),
       substeps_(separation_substeps),
       first_step_(first_step),
-      dt_((scenario.tf - scenario.t0) / coverage.NumTimes()),
+      dt_((scenario.tf - scenario.t0) / grid_steps),
       alpha_(alpha),
       max_radius_(0.0),
-      initial_(initial_states.begin(), initial_states.end()),
-      coverage_(coverage) {
-  if (first_step + steps > coverage.NumTimes()) {
+      initial_(initial_states.begin(), initial_states.end()) {
+  if (grid_steps < 1 || first_step < 0 || first_step + steps > grid_steps) {
     throw std::invalid_argument("ControlProblem: steps beyond the coverage time grid");
   }
   if (separation_substeps < 1) {
@@ -29,6 +29,7 @@ ControlProblem::ControlProblem(const sim::Scenario& scenario,
   }
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     radii_.push_back(sensor.fov_radius);
+    fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
     max_radius_ = std::max(max_radius_, sensor.fov_radius);
     discrete_.push_back(sim::Discretize(sensor.dynamics, dt_));
     std::vector<sim::DiscreteDynamics> partial;
@@ -137,6 +138,13 @@ void CostateVehicle(const std::vector<sim::DiscreteDynamics>& partial, const Con
 
 }  // namespace
 
+// Whether the sorted multiplier range [first, last) holds `key`.
+template <typename It>
+bool HasKey(It first, It last, std::uint64_t key) {
+  const It it = std::partition_point(first, last, [&](const auto& e) { return e.first < key; });
+  return it != last && it->first == key;
+}
+
 void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
   fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
   for (int i = 0; i < n_; ++i) {
@@ -164,18 +172,28 @@ sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
 }
 
 template <typename F>
-void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack,
-                                  std::vector<int>& order, F&& f) const {
-  // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
-  // The order of the previous row is nearly right for the next (vehicles move little per
-  // step), so insertion sort is about linear; the order is a strict total one, so the result
-  // does not depend on where it started.
+void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
+                                  F&& f) const {
+  // Square cells as wide as the largest reach: a pair that can interact sits in one cell or in
+  // two neighbouring ones. Sensors are ordered by (column, row, index); the previous time's
+  // order is nearly right for the next (vehicles move little per step), so insertion sort is
+  // about linear, and the order is a strict total one, so the result does not depend on it.
+  const double reach_max = 2.0 * max_radius_ + slack;
+  const double inv_cell = 1.0 / reach_max;
+  std::vector<int>& order = sweep.order;
   if (static_cast<int>(order.size()) != n_) {
     order.resize(n_);
     std::iota(order.begin(), order.end(), 0);
   }
+  sweep.column.resize(n_);
+  sweep.row.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    // Rollouts of bounded controls stay far inside int64 cells.
+    sweep.column[i] = static_cast<std::int64_t>(std::floor(row[i].x() * inv_cell));
+    sweep.row[i] = static_cast<std::int64_t>(std::floor(row[i].y() * inv_cell));
+  }
   const auto before = [&](int a, int b) {
-    return row[a].x() < row[b].x() || (row[a].x() == row[b].x() && a < b);
+    return std::tie(sweep.column[a], sweep.row[a], a) < std::tie(sweep.column[b], sweep.row[b], b);
   };
   for (int a = 1; a < n_; ++a) {
     const int moving = order[a];
@@ -183,19 +201,33 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
     for (; b > 0 && before(moving, order[b - 1]); --b) order[b] = order[b - 1];
     order[b] = moving;
   }
-  const double reach_max = 2.0 * max_radius_ + slack;
+  const auto visit = [&](int a, int b) {
+    const int i = std::min(order[a], order[b]);
+    const int l = std::max(order[a], order[b]);
+    // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
+    const double d2 = (row[i] - row[l]).squaredNorm();
+    const double full = radii_[i] + radii_[l] + slack;
+    if (d2 >= full * full) return;
+    const double required = Required(m, i, l);
+    if (d2 >= (required + slack) * (required + slack)) return;
+    f(i, l, d2, required);
+  };
+  // Each sensor meets the later ones of its own cell and the cell above, and the three cells
+  // of the next column beside it (found by a pointer that only moves forward).
+  const auto column_of = [&](int a) { return sweep.column[order[a]]; };
+  const auto row_of = [&](int a) { return sweep.row[order[a]]; };
+  int next_column = 0;
   for (int a = 0; a < n_; ++a) {
-    for (int b = a + 1; b < n_; ++b) {
-      const int i = std::min(order[a], order[b]);
-      const int l = std::max(order[a], order[b]);
-      if (row[order[b]].x() - row[order[a]].x() > reach_max) break;
-      // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
-      const double d2 = (row[i] - row[l]).squaredNorm();
-      const double full = radii_[i] + radii_[l] + slack;
-      if (d2 >= full * full) continue;
-      const double required = Required(m, i, l);
-      if (d2 >= (required + slack) * (required + slack)) continue;
-      f(i, l, d2, required);
+    const std::int64_t cx = column_of(a);
+    const std::int64_t cy = row_of(a);
+    for (int b = a + 1; b < n_ && column_of(b) == cx && row_of(b) <= cy + 1; ++b) visit(a, b);
+    while (next_column < n_ &&
+           (column_of(next_column) < cx + 1 ||
+            (column_of(next_column) == cx + 1 && row_of(next_column) < cy - 1))) {
+      ++next_column;
+    }
+    for (int b = next_column; b < n_ && column_of(b) == cx + 1 && row_of(b) <= cy + 1; ++b) {
+      visit(a, b);
     }
   }
 }
@@ -203,10 +235,10 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
 double ControlProblem::MaxViolation(const ControlPlan& u) const {
   std::vector<Eigen::Vector2d> fine;
   FlatRollout(u, fine);
-  std::vector<int> order;
+  Sweep sweep;
   double worst = 0.0;
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    ForNearPairs(m, &fine[m * n_], 0.0, order, [&](int, int, double d2, double required) {
+    ForNearPairs(m, &fine[m * n_], 0.0, sweep, [&](int, int, double d2, double required) {
       worst = std::max(worst, required * required - d2);
     });
   }
@@ -250,28 +282,36 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   for (int k = 0; k < steps_; ++k) {
     const int m = k * h + h - 1;
     for (int i = 0; i < n_; ++i) {
+      // The next interval's look-up for this sensor, n look-ups ahead: the tables of a long
+      // horizon are far larger than the caches.
+      if (k + 1 < steps_) fields_[i]->Prefetch(first_step_ + k + 1, at(m + h, i));
       Eigen::Vector2d dp;
-      value.coverage +=
-          coverage_.Pd(first_step_ + k, at(m, i), radii_[i], want_grad ? &dp : nullptr);
+      value.coverage += Pd(k, i, at(m, i), want_grad ? &dp : nullptr);
       if (want_grad) g[m * n_ + i] += inv_k * dp;
       value.control_cost += alpha_ * u[k][i].squaredNorm();
     }
   }
-  std::vector<int> order;
+  // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
+  Sweep sweep;
+  auto carried = mult.gamma.begin();
   for (int m = 0; m < rows; ++m) {
-    ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, order,
+    const auto row_end = std::partition_point(carried, mult.gamma.end(), [&](const auto& entry) {
+      return entry.first < Key(m + 1, 0, 0);
+    });
+    ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, sweep,
                  [&](int i, int l, double d2, double required) {
                    value.max_violation = std::max(value.max_violation, required * required - d2);
-                   if (penalised && !mult.gamma.contains(Key(m, i, l))) {
+                   if (penalised && !HasKey(carried, row_end, Key(m, i, l))) {
                      add_pair(m, i, l, required, 0.0);
                    }
                  });
-  }
-  if (penalised) {
-    for (const auto& [key, gamma] : mult.gamma) {
-      const auto [m, i, l] = Unkey(key);
-      add_pair(m, i, l, Required(m, i, l), gamma);
+    if (penalised) {
+      for (auto it = carried; it != row_end; ++it) {
+        const auto [row, i, l] = Unkey(it->first);
+        add_pair(row, i, l, Required(row, i, l), it->second);
+      }
     }
+    carried = row_end;
   }
   value.coverage *= inv_k;
   value.control_cost *= inv_k;
@@ -310,13 +350,24 @@ void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultiplie
     const auto [m, i, l] = Unkey(key);
     gamma = std::max(0.0, gamma + mult.rho * gap(m, i, l));
   }
-  std::vector<int> order;
+  // Pairs that come within the margin of touching join with their first-order multiplier.
+  std::vector<std::pair<std::uint64_t, double>> joining;
+  Sweep sweep;
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    ForNearPairs(m, &fine[m * n_], mult.margin, order, [&](int i, int l, double, double) {
-      mult.gamma.try_emplace(Key(m, i, l), mult.rho * gap(m, i, l));
+    ForNearPairs(m, &fine[m * n_], mult.margin, sweep, [&](int i, int l, double, double) {
+      const std::uint64_t key = Key(m, i, l);
+      if (!HasKey(mult.gamma.begin(), mult.gamma.end(), key)) {
+        joining.emplace_back(key, mult.rho * gap(m, i, l));
+      }
     });
   }
-  std::erase_if(mult.gamma, [](const auto& entry) { return entry.second <= 0.0; });
+  std::sort(joining.begin(), joining.end());
+  std::vector<std::pair<std::uint64_t, double>> merged;
+  merged.reserve(mult.gamma.size() + joining.size());
+  std::merge(mult.gamma.begin(), mult.gamma.end(), joining.begin(), joining.end(),
+             std::back_inserter(merged));
+  std::erase_if(merged, [](const auto& entry) { return entry.second <= 0.0; });
+  mult.gamma = std::move(merged);
 }
 
 }  // namespace trackcover::planners

@@ -15,10 +15,11 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
-#include "trackcover/sim/coverage.hpp"
+#include "trackcover/planners/context.hpp"
+#include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/scenario.hpp"
 #include "trackcover/sim/vehicle.hpp"
 
@@ -32,9 +33,11 @@ using ControlPlan = std::vector<std::vector<Eigen::Vector2d>>;  // [k][i], k = 0
 // not vanish as two sensors meet, as dc/ds = -2 (s_i - s_l) does; the margin lets a finite
 // weight reach c_il <= 0 exactly. rho = 0 turns the term off. Only active pairs keep a gamma.
 struct SeparationMultipliers {
-  double rho = 0.0;                                 // 1/m^2 per step
-  double margin = 0.0;                              // m
-  std::unordered_map<std::uint64_t, double> gamma;  // key (k * n + i) * n + l, i < l
+  double rho = 0.0;     // 1/m^2 per step
+  double margin = 0.0;  // m
+  // (key, gamma) sorted by key (m * n + i) * n + l, i < l: by separation-time row m, then pair,
+  // so Evaluate walks them row by row beside the near pairs.
+  std::vector<std::pair<std::uint64_t, double>> gamma;
 };
 
 struct ProblemValue {
@@ -48,10 +51,11 @@ struct ProblemValue {
 // Evaluate reuses buffers of the object: use one problem from one thread at a time.
 class ControlProblem {
  public:
-  // coverage holds f_X at the planner times: index first_step + k - 1 is t_k of this problem.
-  ControlProblem(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
-                 const sim::FastCoverage& coverage, int first_step, int steps, double alpha,
-                 int separation_substeps = 1);
+  // P_d comes from context's coverage fields on a grid of `grid_steps` uniform times (one per
+  // sensor radius of `scenario`): index first_step + k - 1 is t_k of this problem.
+  ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
+                 std::span<const Eigen::VectorXd> initial_states, int grid_steps, int first_step,
+                 int steps, double alpha, int separation_substeps = 1);
 
   int NumVehicles() const { return n_; }
   int NumSteps() const { return steps_; }
@@ -77,18 +81,26 @@ class ControlProblem {
   double Required(int m, int i, int l) const;
 
   const std::vector<double>& Radii() const { return radii_; }
-  const sim::FastCoverage& Coverage() const { return coverage_; }
+  // P_d of sensor i at t_{k+1} of this problem (k = 0..steps-1), as Evaluate sees it.
+  double Pd(int k, int i, const Eigen::Vector2d& s, Eigen::Vector2d* grad = nullptr) const {
+    return fields_[i]->Pd(first_step_ + k, s, grad);
+  }
   int FirstStep() const { return first_step_; }
   std::span<const Eigen::VectorXd> InitialStates() const { return initial_; }
   double Alpha() const { return alpha_; }
 
  private:
+  // Scratch of the pair search: the sensors ordered by grid cell (column, then row, then
+  // index), carried from one separation time to the next, and each sensor's cell.
+  struct Sweep {
+    std::vector<int> order;
+    std::vector<std::int64_t> column, row;
+  };
   // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
   // touching at separation-time row m: d2 the sensors' squared distance, required what
-  // Required(m, i, l) returns; `order` is scratch space.
+  // Required(m, i, l) returns. `sweep` carries the cell order from one row to the next.
   template <typename F>
-  void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, std::vector<int>& order,
-                    F&& f) const;
+  void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
   // The separation-time positions, row-major: fine[m * n + i].
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
   std::uint64_t Key(int k, int i, int l) const {
@@ -117,7 +129,7 @@ class ControlProblem {
   // Required distance per row while a pair that starts too close parts; key i * n + l.
   std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
   int ramp_rows_ = 0;  // the longest ramp: every pair keeps r_i + r_l from this row on
-  const sim::FastCoverage& coverage_;
+  std::vector<const sim::CoverageField*> fields_;  // per sensor, owned by the context
   // Evaluate's buffers, kept between calls: they exceed glibc's mmap threshold, so fresh ones
   // cost a map, page faults and zeroing every call. So one problem serves one thread at a time.
   mutable std::vector<Eigen::Vector2d> scratch_positions_;

@@ -26,12 +26,9 @@ struct PairStep {
 
 class DirectNlp : public Ipopt::TNLP {
  public:
-  DirectNlp(const ControlProblem& problem, const sim::FastCoverage& coverage, int first_step,
-            std::span<const Eigen::VectorXd> initial_states, const ControlPlan& guess,
-            std::vector<PairStep> pairs)
+  DirectNlp(const ControlProblem& problem, std::span<const Eigen::VectorXd> initial_states,
+            const ControlPlan& guess, std::vector<PairStep> pairs)
       : problem_(problem),
-        coverage_(coverage),
-        first_step_(first_step),
         initial_(initial_states.begin(), initial_states.end()),
         guess_(guess),
         pairs_(std::move(pairs)) {
@@ -129,8 +126,11 @@ class DirectNlp : public Ipopt::TNLP {
         for (int c = 0; c < nx; ++c) g[row++] = residual[c];
       }
     }
+    // c_il against the distance the pair is held to there: r_i + r_l, or less while a pair that
+    // starts too close parts (ControlProblem::Required), as VIM's constraints are.
+    const int h = problem_.SeparationSubsteps();
     for (const PairStep& p : pairs_) {
-      const double r = problem_.Radii()[p.i] + problem_.Radii()[p.l];
+      const double r = problem_.Required(p.k * h + p.j, p.i, p.l);
       g[row++] = r * r - (PairPosition(x, p.i, p) - PairPosition(x, p.l, p)).squaredNorm();
     }
     return true;
@@ -255,10 +255,9 @@ class DirectNlp : public Ipopt::TNLP {
     const double inv_k = 1.0 / steps;
     double total = 0.0;
     for (int i = 0; i < problem_.NumVehicles(); ++i) {
-      const double r = problem_.Radii()[i];
       for (int k = 0; k < steps; ++k) {
         Eigen::Vector2d g;
-        total += coverage_.Pd(first_step_ + k, Position(x, i, k), r, grad ? &g : nullptr);
+        total += problem_.Pd(k, i, Position(x, i, k), grad ? &g : nullptr);
         const Eigen::Vector2d u(x[U(i, k)], x[U(i, k) + 1]);
         total -= problem_.Alpha() * u.squaredNorm();
         if (grad) {
@@ -273,8 +272,6 @@ class DirectNlp : public Ipopt::TNLP {
   }
 
   const ControlProblem& problem_;
-  const sim::FastCoverage& coverage_;
-  int first_step_;
   std::vector<Eigen::VectorXd> initial_;
   const ControlPlan& guess_;
   std::vector<PairStep> pairs_;
@@ -290,7 +287,7 @@ std::set<PairStep> NearPairs(const ControlProblem& problem, const ControlPlan& u
   for (std::size_t m = 0; m < fine.size(); ++m) {
     for (int i = 0; i < n; ++i) {
       for (int l = i + 1; l < n; ++l) {
-        const double reach = problem.Radii()[i] + problem.Radii()[l] + slack;
+        const double reach = problem.Required(static_cast<int>(m), i, l) + slack;
         if ((fine[m][i] - fine[m][l]).squaredNorm() < reach * reach) {
           pairs.insert({static_cast<int>(m) / h, static_cast<int>(m) % h, i, l});
         }
@@ -334,9 +331,8 @@ DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initi
     app->Options()->SetStringValue("mu_strategy", "adaptive");
     app->Options()->SetNumericValue("obj_scaling_factor", objective_scale);
     if (app->Initialize() != Ipopt::Solve_Succeeded) break;
-    auto* nlp =
-        new DirectNlp(problem, problem.Coverage(), problem.FirstStep(), problem.InitialStates(),
-                      result.controls, std::vector<PairStep>(pairs.begin(), pairs.end()));
+    auto* nlp = new DirectNlp(problem, problem.InitialStates(), result.controls,
+                              std::vector<PairStep>(pairs.begin(), pairs.end()));
     Ipopt::SmartPtr<Ipopt::TNLP> handle = nlp;
     app->OptimizeTNLP(handle);
     result.iterations += nlp->iterations;

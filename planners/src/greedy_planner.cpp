@@ -9,25 +9,25 @@
 namespace trackcover::planners {
 
 GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options)
-    : context_(context), options_(options) {}
+    : context_(context), options_(options) {
+  // The per-scenario tables are shared precomputation: built when the planner is made, so a
+  // Setup's time is its own placement only. The key names every option the tables depend on,
+  // exactly (threads only sets how they are built).
+  std::ostringstream key;
+  key << std::hexfloat << "greedy:" << static_cast<int>(options_.value) << ':'
+      << options_.grid_spacing << ':' << options_.comm_range << ':' << options_.refine_tolerance
+      << ':' << options_.control_weight;
+  precomputation_ = context_.Shared<GreedyPrecomputation>(key.str(), [&] {
+    return std::make_shared<const GreedyPrecomputation>(context_.WorldStepCoverage(),
+                                                        context_.scenario(), options_);
+  });
+}
 
 void GreedyPlanner::Setup(const sim::Scenario& scenario,
                           std::span<const Eigen::VectorXd> initial_states) {
   const int n = scenario.NumSensors();
   std::vector<Eigen::Vector2d> starts;
   for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
-  if (!precomputation_) {
-    // The key names every option the tables depend on, exactly (threads only sets how they
-    // are built).
-    std::ostringstream key;
-    key << std::hexfloat << "greedy:" << static_cast<int>(options_.value) << ':'
-        << options_.grid_spacing << ':' << options_.comm_range << ':' << options_.refine_tolerance
-        << ':' << options_.control_weight;
-    precomputation_ = context_.Shared<GreedyPrecomputation>(key.str(), [&] {
-      return std::make_shared<const GreedyPrecomputation>(context_.WorldStepCoverage(),
-                                                          context_.scenario(), options_);
-    });
-  }
   placement_ = precomputation_->Place(scenario, starts);
 
   // kArrival keeps the vehicle each site was chosen for (its value assumed that vehicle's
@@ -114,7 +114,6 @@ PlannerEntry GreedyPlannerEntry() {
        {},
        "m, final step of the local compass search around the best candidate"}};
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
-    context.WorldStepCoverage();  // shared precomputation: built here, not in Setup's time
     GreedyOptions options;
     options.value =
         values.Choice("value") == "horizon" ? GreedyValue::kHorizon : GreedyValue::kArrival;

@@ -90,21 +90,25 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
   }
 }
 
-ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
-                                                std::span<const Eigen::VectorXd> initial_states) {
-  const int n = scenario.NumSensors();
-  ControlPlan plan(plan_steps_, std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
-  if (init_ == "zero") return plan;
-  // Fly the baseline in the world from the same starts and hold its controls' block means.
+std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
+  if (init_ == "zero") return nullptr;
   const PlannerRegistry registry = BuiltinPlanners();
   const PlannerEntry& entry = *registry.Find(init_);
-  std::unique_ptr<sim::Planner> baseline =
-      entry.make(context_, ValidateParams(init_, entry.params, {}));
+  return entry.make(context_, ValidateParams(init_, entry.params, {}));
+}
+
+ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
+                                                std::span<const Eigen::VectorXd> initial_states,
+                                                sim::Planner* baseline) {
+  const int n = scenario.NumSensors();
+  ControlPlan plan(plan_steps_, std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
+  baseline_world_controls_.clear();
+  if (!baseline) return plan;
+  // Fly the baseline in the world from the same starts and hold its controls' block means.
   std::vector<Eigen::Vector2d> starts;
   for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
   sim::World world(scenario, starts, {});
   baseline->Setup(scenario, world.state().vehicle_states);
-  baseline_world_controls_.clear();
   while (!world.Done()) {
     const int k = world.state().step;
     world.Step(*baseline);
@@ -136,8 +140,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                         std::span<const Eigen::VectorXd> states,
                                         int first_plan_step, ControlPlan initial,
                                         double* planned_j) {
-  const sim::FastCoverage& coverage = context_.UniformTimeCoverage(plan_steps_);
-  const ControlProblem problem(scenario, states, coverage, first_plan_step,
+  const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
   report_.iterations += result.iterations;
@@ -167,11 +170,16 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   // Shared precomputation first, so plan_seconds is the planner's own time only.
   context_.UniformTimeCoverage(plan_steps_);
   context_.WorldStepCoverage();
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    context_.CoverageField(plan_steps_, sensor.fov_radius);
+  }
+  const std::unique_ptr<sim::Planner> baseline = MakeBaseline();
   const auto own = std::chrono::steady_clock::now();
   scenario_ = scenario;
   report_ = {};
   double planned_j = 0.0;
-  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states), &planned_j);
+  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline.get()),
+               &planned_j);
   tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
   // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
   // baseline's own world-step controls are the start VIM must not end below.

@@ -3,6 +3,7 @@
 // initial guess from a baseline's flown controls, the acceptance check against the start, and
 // flying the plan in the closed loop through PlanTracker (with optional re-planning).
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "control_problem.hpp"
@@ -42,9 +43,12 @@ class OptimalControlPlanner : public sim::Planner {
   sim::PlanReport Report() const override { return report_; }
 
  private:
-  // Also keeps the baseline's world-step controls in baseline_world_controls_.
+  // The `init` baseline (nullptr for zero), made before Setup's clock starts: making it builds
+  // its shared per-scenario tables (greedy's candidate columns), which are precomputation.
+  std::unique_ptr<sim::Planner> MakeBaseline() const;
+  // Flies `baseline` from the starts; keeps its world-step controls in baseline_world_controls_.
   ControlPlan InitialGuess(const sim::Scenario& scenario,
-                           std::span<const Eigen::VectorXd> initial_states);
+                           std::span<const Eigen::VectorXd> initial_states, sim::Planner* baseline);
   // J of a plan flown without contacts, at the world's steps from `from_step` to K.
   double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                         int from_step, const ControlPlan& plan, int hold) const;

@@ -134,7 +134,7 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
 }  // namespace
 
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
-                     const VimSettings& settings) {
+                     const VimSettings& settings, double give_up_below) {
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
@@ -155,8 +155,10 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
                                      ? HamiltonianRound(problem, multipliers, rs, u, result)
                                      : QuasiNewtonRound(problem, multipliers, rs, u, result);
     value = problem.Evaluate(u, multipliers);
+    if (round == 0) result.first_round_coverage = value.coverage;
     result.converged = round_converged && value.max_violation <= settings.max_violation;
     if (value.max_violation <= settings.max_violation) break;
+    if (round > 0 && value.coverage < give_up_below) break;
     // Separation still violated: move the multipliers, and raise the weight if progress is slow.
     if (previous_violation < 0.0 || value.max_violation > 0.25 * previous_violation) {
       multipliers.rho *= 10.0;
@@ -184,13 +186,19 @@ bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const Proble
 
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
   const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
-  VimResult result = RunVimOnce(problem, initial, settings);
+  VimResult result = RunVimOnce(
+      problem, initial, settings,
+      settings.restart_rho > 0.0 ? start.coverage : -std::numeric_limits<double>::infinity());
   const bool separated = result.value.max_violation <= settings.max_violation;
-  if (settings.restart_rho <= 0.0 || (separated && result.value.coverage >= start.coverage)) {
+  const bool kept_coverage =
+      result.value.coverage >= (1.0 - settings.restart_loss) * result.first_round_coverage;
+  if (settings.restart_rho <= 0.0 ||
+      (separated && result.value.coverage >= start.coverage && kept_coverage)) {
     return result;
   }
   // Coverage first stacked the sensors where parting them costs more than it won (many sensors
-  // for the belief's mass): start again with the sensors kept apart from the first iteration.
+  // for the belief's mass), or parting them threw them off the mass: start again with the
+  // sensors kept apart from the first iteration.
   VimSettings apart = settings;
   apart.initial_rho = settings.restart_rho;
   VimResult restarted = RunVimOnce(problem, std::move(initial), apart);

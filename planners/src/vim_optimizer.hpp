@@ -12,6 +12,7 @@
 //    (box_quasi_newton.hpp), whose fixed points are exactly those of eq. 23 with the bounds.
 // The separation constraints enter through an augmented Lagrangian (control_problem.hpp) whose
 // multipliers gamma are updated between rounds, its weight raised when progress is slow.
+#include <limits>
 #include <vector>
 
 #include "control_problem.hpp"
@@ -39,6 +40,11 @@ struct VimSettings {
   // iteration, and keeps the better run (0: never). Many sensors for the belief's mass stack
   // under coverage first and lose more parting than they won (paper_fig5, n = 50).
   double restart_rho = 1e-3;
+  // ... and also when parting the sensors lost more than this fraction of the J its first
+  // round found: a first round that stacks sensors on one peak, then a weight large enough to
+  // part them, can throw them far from the mass (four sensors around a still target end at J
+  // 0.002 against the first round's 3.6; the restart keeps 0.90).
+  double restart_loss = 0.5;
   double margin = 0.01;  // m kept beyond r_i + r_l, so a finite weight reaches c_il <= 0
 };
 
@@ -49,6 +55,7 @@ struct VimResult {
   int rounds = 0;
   int evaluations = 0;  // of Phi and its gradient
   bool converged = false;
+  double first_round_coverage = 0.0;  // J on the planner grid after the first round
   // Per accepted iteration (the first entry is the start, and each multiplier update adds one):
   std::vector<double> merit_history;           // Phi, non-decreasing within a round
   std::vector<double> coverage_history;        // J on the planner grid
@@ -57,9 +64,12 @@ struct VimResult {
   std::vector<int> round_starts;               // index where each round begins
 };
 
-// One augmented-Lagrangian run from `initial` at settings.initial_rho.
+// One augmented-Lagrangian run from `initial` at settings.initial_rho. It gives up after a
+// later round whose J is below `give_up_below` while the separation is still violated: parting
+// the sensors rarely wins coverage back, so RunVim's restart is then the better use of the time.
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
-                     const VimSettings& settings);
+                     const VimSettings& settings,
+                     double give_up_below = -std::numeric_limits<double>::infinity());
 // Which of two runs from `start` RunVim keeps: ranked by being no worse than the start in J and
 // in separation, then by being separated (max_violation), then by J. A baseline's start may
 // itself cross FoVs (at n = 200 greedy's transits overlap by ~100 m^2): a run that keeps its J

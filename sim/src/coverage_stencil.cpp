@@ -149,4 +149,25 @@ double DiskStencils::Integral(const Box<float>& f, const GridGeometry& g, const 
                  beta * ((1.0 - alpha) * s01 + alpha * s11));
 }
 
+void DiskStencils::NodeValues(const Box<float>& f, const GridGeometry& g, Box<float>* out) const {
+  out->Reset(f.ix0 - reach_, f.iy0 - reach_, f.nx + 2 * reach_, f.ny + 2 * reach_);
+  if (f.Empty()) return;
+  // Node (x, y) takes weight t[row][col] of cell (x - R + col, y - R + row); looping over the
+  // taps outermost makes the inner loop a plain saxpy over a density row.
+  const float* t = weights_.data() + TableOffset(0, 0);
+  for (int row = 0; row < width_; ++row) {
+    for (int col = first_[row]; col <= last_[row]; ++col) {
+      const float w = t[row * width_ + col];
+      if (w == 0.0f) continue;
+      for (int iy = f.iy0; iy < f.iy0 + f.ny; ++iy) {
+        const float* src = f.Row(iy);
+        float* dst = out->Row(iy + reach_ - row) + (2 * reach_ - col);
+        for (int c = 0; c < f.nx; ++c) dst[c] += w * src[c];
+      }
+    }
+  }
+  const auto area = static_cast<float>(g.cell * g.cell);
+  for (float& v : out->v) v *= area;
+}
+
 }  // namespace trackcover::sim::coverage_detail

@@ -27,6 +27,9 @@ class DiskStencils {
   // P and dP/ds for density f on the grid `g` whose cell the stencils were built for.
   double Integral(const Box<float>& f, const GridGeometry& g, const Eigen::Vector2d& s,
                   Eigen::Vector2d* grad) const;
+  // P at every grid node where it can be non-zero (the sensor exactly on a node, the table at
+  // offset 0), as one correlation of f with that table: out spans f's box widened by the reach.
+  void NodeValues(const Box<float>& f, const GridGeometry& g, Box<float>* out) const;
 
  private:
   std::size_t TableOffset(int i, int j) const {

@@ -320,4 +320,18 @@ void CheckMarginalTable(const Scenario& scenario, int num_times, int threads) {
   }
 }
 
+void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes) {
+  const ResourceEstimate r = EstimateResources(scenario, 1, num_times);
+  const double bytes = r.marginal_bytes + r.belief_bytes + field_bytes;
+  if (!(bytes <= limits::kMemoryBytes)) {
+    const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+    Refuse(scenario, CellKey(scenario),
+           "the planner's P_d field at " + std::to_string(num_times) + " times needs about " +
+               DescribeBytes(field_bytes) + " beside the target pdf's " +
+               DescribeBytes(r.marginal_bytes + r.belief_bytes) + ", more than the limit of " +
+               DescribeBytes(limits::kMemoryBytes) + " in all: use fewer planner steps, or " +
+               CellAdvice(scenario, settings));
+  }
+}
+
 }  // namespace trackcover::sim

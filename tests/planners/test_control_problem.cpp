@@ -2,6 +2,7 @@
 // inside the control intervals) against finite differences, and the box quasi-Newton solver
 // against the optimality conditions of a convex problem.
 #include <Eigen/Cholesky>
+#include <array>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -50,8 +51,8 @@ TEST_CASE("the costate gradient matches finite differences with separation insid
     const sim::Scenario scenario = CrowdedScenario(dynamics);
     const planners::PlanningContext context(scenario);
     const int steps = 10;  // 4 world steps per control, separation checked at each
-    const planners::ControlProblem problem(scenario, InitialStates(scenario),
-                                           context.UniformTimeCoverage(steps), 0, steps, 0.05, 4);
+    const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                           steps, 0.05, 4);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> uniform(-0.8, 0.8);
     planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(3));
@@ -98,13 +99,69 @@ TEST_CASE("separation counts the times inside a control interval", "[control]") 
   u[0][0] = {1.0, 0.0};  // 12 m right
   u[0][1] = {-1.0, 0.0};
   const auto violation = [&](int substeps) {
-    const planners::ControlProblem problem(scenario, InitialStates(scenario),
-                                           context.UniformTimeCoverage(steps), 0, steps, 0.0,
-                                           substeps);
+    const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                           steps, 0.0, substeps);
     return problem.MaxViolation(u);
   };
   CHECK(violation(1) == 0.0);                         // the ends: 12 m apart
   CHECK(violation(2) == Approx(100.0).margin(1e-9));  // the midpoint: both at x = 36
+}
+
+TEST_CASE("the pair search finds every pair a brute-force search finds", "[control]") {
+  // 60 sensors of three radii packed around the origin (negative cells too), random controls:
+  // the largest violation over every separation time equals an all-pairs search's.
+  sim::Scenario scenario = CrowdedScenario(sim::VehicleDynamics::SingleIntegrator(6.0));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> place(-25.0, 25.0);
+  std::uniform_real_distribution<double> control(-1.0, 1.0);
+  const sim::SensorSpec prototype = scenario.sensors.front();
+  scenario.sensors.clear();
+  for (int i = 0; i < 60; ++i) {
+    sim::SensorSpec sensor = prototype;
+    sensor.fov_radius = std::array{3.0, 5.0, 8.0}[i % 3];
+    sensor.initial_position = Eigen::Vector2d(place(rng), place(rng));
+    scenario.sensors.push_back(sensor);
+  }
+  const planners::PlanningContext context(scenario);
+  const int steps = 8;
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                         steps, 0.0, 5);
+  planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(scenario.sensors.size()));
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = {control(rng), control(rng)};
+  }
+  const sim::NetworkPositions fine = problem.FineRollout(u);
+  double brute = 0.0;
+  int overlapping = 0;
+  for (std::size_t m = 0; m < fine.size(); ++m) {
+    for (int i = 0; i < problem.NumVehicles(); ++i) {
+      for (int l = i + 1; l < problem.NumVehicles(); ++l) {
+        const double required = problem.Required(static_cast<int>(m), i, l);
+        const double c = required * required - (fine[m][i] - fine[m][l]).squaredNorm();
+        if (c > 0.0) ++overlapping;
+        brute = std::max(brute, c);
+      }
+    }
+  }
+  REQUIRE(overlapping > 1000);  // a dense case: many pairs in many cells
+  CHECK(problem.MaxViolation(u) == brute);
+  // The penalty sees the same pairs: at rho > 0 with no multipliers, Phi falls by exactly the
+  // brute-force sum of the quadratic terms of the pairs within the margin.
+  planners::SeparationMultipliers multipliers;
+  multipliers.rho = 0.5;
+  multipliers.margin = 0.1;
+  double expected = 0.0;
+  for (std::size_t m = 0; m < fine.size(); ++m) {
+    for (int i = 0; i < problem.NumVehicles(); ++i) {
+      for (int l = i + 1; l < problem.NumVehicles(); ++l) {
+        const double gap = problem.Required(static_cast<int>(m), i, l) + multipliers.margin -
+                           (fine[m][i] - fine[m][l]).norm();
+        if (gap > 0.0) expected += multipliers.rho * gap * gap / 2.0;
+      }
+    }
+  }
+  expected /= 5.0 * steps;  // per separation time of an interval, per interval
+  CHECK(problem.Evaluate(u, multipliers).penalty == Approx(expected).epsilon(1e-12));
 }
 
 TEST_CASE("the box quasi-Newton solver meets the optimality conditions of a convex problem",

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/resources.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
@@ -99,4 +100,27 @@ TEST_CASE("resources: the marginal-table estimate bounds the real table", "[reso
   const double estimate = trackcover::sim::EstimateResources(scenario, 1, 50).marginal_bytes;
   CHECK(estimate >= real);
   CHECK(estimate <= 10.0 * real);
+}
+
+TEST_CASE("resources: a planner's coverage field is estimated from above and refused when too big",
+          "[resources]") {
+  const auto scenario = trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                                          "/scenarios/paper_fig4.yaml");
+  const auto model = trackcover::sim::CoverageModel::Build(scenario);
+  std::vector<double> times;
+  for (int k = 1; k <= 50; ++k) times.push_back(scenario.t0 + k * (scenario.tf - scenario.t0) / 50);
+  const trackcover::sim::FastCoverage fast(model, times, 2);
+  const double r = scenario.sensors.front().fov_radius;
+  const trackcover::sim::CoverageField field(fast, r, 2);
+  const double estimate = trackcover::sim::CoverageField::EstimateBytes(fast, r);
+  CHECK(estimate >= static_cast<double>(field.MemoryBytes()));
+  CHECK(estimate <= 2.0 * static_cast<double>(field.MemoryBytes()));
+  CHECK_NOTHROW(trackcover::sim::CheckCoverageField(scenario, 50, estimate));
+  try {
+    trackcover::sim::CheckCoverageField(scenario, 50, 9e9);
+    FAIL("a 9 GB field was accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key_path() == "region");  // paper_fig4 leaves the cell automatic
+    CHECK(std::string(e.what()).find("P_d field") != std::string::npos);
+  }
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 namespace trackcover::planners {
@@ -26,6 +27,10 @@ class PlanningContext {
   // f_X at T0 + k (Tf - T0) / steps for k = 1 .. steps (index k - 1): planners' own time grids,
   // built once per distinct `steps` and shared.
   const sim::FastCoverage& UniformTimeCoverage(int steps) const;
+  // P_d of radius r at UniformTimeCoverage(steps)'s times as a field over space
+  // (sim::CoverageField): what the optimal-control planners evaluate, thousands of times per
+  // plan. Built once per (steps, r) and shared; its build counts as precomputation.
+  const sim::CoverageField& CoverageField(int steps, double r) const;
   // A planner's own per-scenario table (greedy's candidate columns, say), built by `build` on
   // the first call with `key` and shared by every planner and thread of this context after
   // that; the key must name everything the table depends on. Its build time counts as

@@ -112,6 +112,7 @@ class FastCoverage {
 
  private:
   std::shared_ptr<const Data> data_;
+  friend class CoverageField;  // tabulates P_d from the same marginals and stencils
 };
 
 }  // namespace trackcover::sim

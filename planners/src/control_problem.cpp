@@ -6,7 +6,6 @@
 #include <iterator>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 
 namespace trackcover::planners {
 
@@ -174,26 +173,17 @@ sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
 template <typename F>
 void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
                                   F&& f) const {
-  // Square cells as wide as the largest reach: a pair that can interact sits in one cell or in
-  // two neighbouring ones. Sensors are ordered by (column, row, index); the previous time's
-  // order is nearly right for the next (vehicles move little per step), so insertion sort is
-  // about linear, and the order is a strict total one, so the result does not depend on it.
-  const double reach_max = 2.0 * max_radius_ + slack;
-  const double inv_cell = 1.0 / reach_max;
+  // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
+  // The order of the previous row is nearly right for the next (vehicles move little per
+  // step), so insertion sort is about linear; the order is a strict total one, so the result
+  // does not depend on where it started.
   std::vector<int>& order = sweep.order;
   if (static_cast<int>(order.size()) != n_) {
     order.resize(n_);
     std::iota(order.begin(), order.end(), 0);
   }
-  sweep.column.resize(n_);
-  sweep.row.resize(n_);
-  for (int i = 0; i < n_; ++i) {
-    // Rollouts of bounded controls stay far inside int64 cells.
-    sweep.column[i] = static_cast<std::int64_t>(std::floor(row[i].x() * inv_cell));
-    sweep.row[i] = static_cast<std::int64_t>(std::floor(row[i].y() * inv_cell));
-  }
   const auto before = [&](int a, int b) {
-    return std::tie(sweep.column[a], sweep.row[a], a) < std::tie(sweep.column[b], sweep.row[b], b);
+    return row[a].x() < row[b].x() || (row[a].x() == row[b].x() && a < b);
   };
   for (int a = 1; a < n_; ++a) {
     const int moving = order[a];
@@ -201,33 +191,31 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
     for (; b > 0 && before(moving, order[b - 1]); --b) order[b] = order[b - 1];
     order[b] = moving;
   }
-  const auto visit = [&](int a, int b) {
-    const int i = std::min(order[a], order[b]);
-    const int l = std::max(order[a], order[b]);
-    // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
-    const double d2 = (row[i] - row[l]).squaredNorm();
-    const double full = radii_[i] + radii_[l] + slack;
-    if (d2 >= full * full) return;
-    const double required = Required(m, i, l);
-    if (d2 >= (required + slack) * (required + slack)) return;
-    f(i, l, d2, required);
-  };
-  // Each sensor meets the later ones of its own cell and the cell above, and the three cells
-  // of the next column beside it (found by a pointer that only moves forward).
-  const auto column_of = [&](int a) { return sweep.column[order[a]]; };
-  const auto row_of = [&](int a) { return sweep.row[order[a]]; };
-  int next_column = 0;
+  // Coordinates in sweep order: the inner loop reads them in sequence, not through `order`.
+  sweep.x.resize(n_);
+  sweep.y.resize(n_);
   for (int a = 0; a < n_; ++a) {
-    const std::int64_t cx = column_of(a);
-    const std::int64_t cy = row_of(a);
-    for (int b = a + 1; b < n_ && column_of(b) == cx && row_of(b) <= cy + 1; ++b) visit(a, b);
-    while (next_column < n_ &&
-           (column_of(next_column) < cx + 1 ||
-            (column_of(next_column) == cx + 1 && row_of(next_column) < cy - 1))) {
-      ++next_column;
-    }
-    for (int b = next_column; b < n_ && column_of(b) == cx + 1 && row_of(b) <= cy + 1; ++b) {
-      visit(a, b);
+    sweep.x[a] = row[order[a]].x();
+    sweep.y[a] = row[order[a]].y();
+  }
+  const double reach_max = 2.0 * max_radius_ + slack;
+  for (int a = 0; a < n_; ++a) {
+    const double xa = sweep.x[a];
+    const double ya = sweep.y[a];
+    for (int b = a + 1; b < n_; ++b) {
+      const double dx = sweep.x[b] - xa;
+      if (dx > reach_max) break;
+      const double dy = sweep.y[b] - ya;
+      if (std::abs(dy) > reach_max) continue;
+      const int i = std::min(order[a], order[b]);
+      const int l = std::max(order[a], order[b]);
+      // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
+      const double d2 = (row[i] - row[l]).squaredNorm();
+      const double full = radii_[i] + radii_[l] + slack;
+      if (d2 >= full * full) continue;
+      const double required = Required(m, i, l);
+      if (d2 >= (required + slack) * (required + slack)) continue;
+      f(i, l, d2, required);
     }
   }
 }

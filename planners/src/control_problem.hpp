@@ -90,15 +90,15 @@ class ControlProblem {
   double Alpha() const { return alpha_; }
 
  private:
-  // Scratch of the pair search: the sensors ordered by grid cell (column, then row, then
-  // index), carried from one separation time to the next, and each sensor's cell.
+  // Scratch of the x-sweep: the sensors in x order, carried from one separation time to the
+  // next, and their coordinates in that order.
   struct Sweep {
     std::vector<int> order;
-    std::vector<std::int64_t> column, row;
+    std::vector<double> x, y;
   };
   // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
   // touching at separation-time row m: d2 the sensors' squared distance, required what
-  // Required(m, i, l) returns. `sweep` carries the cell order from one row to the next.
+  // Required(m, i, l) returns. `sweep` carries the x order from one row to the next.
   template <typename F>
   void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
   // The separation-time positions, row-major: fine[m * n + i].

@@ -45,7 +45,13 @@ const sim::CoverageField& PlanningContext::CoverageField(int steps, double r) co
   std::string key = "coverage_field:" + std::to_string(steps) + ":";
   key.append(reinterpret_cast<const char*>(&r), sizeof r);
   return *Shared<sim::CoverageField>(key, [&] {
-    sim::CheckCoverageField(scenario_, steps, sim::CoverageField::EstimateBytes(coverage, r));
+    // One field per radius: a scenario of many radii adds them all up.
+    const double bytes = sim::CoverageField::EstimateBytes(coverage, r);
+    {
+      std::lock_guard lock(field_mutex_);
+      sim::CheckCoverageField(scenario_, steps, field_bytes_ + bytes);
+      field_bytes_ += bytes;
+    }
     return std::make_shared<const sim::CoverageField>(coverage, r, threads_);
   });
 }

@@ -326,7 +326,7 @@ void CheckCoverageField(const Scenario& scenario, int num_times, double field_by
   if (!(bytes <= limits::kMemoryBytes)) {
     const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
     Refuse(scenario, CellKey(scenario),
-           "the planner's P_d field at " + std::to_string(num_times) + " times needs about " +
+           "the planners' P_d fields at " + std::to_string(num_times) + " times need about " +
                DescribeBytes(field_bytes) + " beside the target pdf's " +
                DescribeBytes(r.marginal_bytes + r.belief_bytes) + ", more than the limit of " +
                DescribeBytes(limits::kMemoryBytes) + " in all: use fewer planner steps, or " +

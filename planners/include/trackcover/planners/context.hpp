@@ -29,7 +29,8 @@ class PlanningContext {
   const sim::FastCoverage& UniformTimeCoverage(int steps) const;
   // P_d of radius r at UniformTimeCoverage(steps)'s times as a field over space
   // (sim::CoverageField): what the optimal-control planners evaluate, thousands of times per
-  // plan. Built once per (steps, r) and shared; its build counts as precomputation.
+  // plan. Built once per (steps, r) and shared; its build counts as precomputation. Refused
+  // (sim::ScenarioError) when the fields built so far and this one would pass the memory limit.
   const sim::CoverageField& CoverageField(int steps, double r) const;
   // A planner's own per-scenario table (greedy's candidate columns, say), built by `build` on
   // the first call with `key` and shared by every planner and thread of this context after
@@ -62,6 +63,8 @@ class PlanningContext {
   mutable std::mutex shared_mutex_;  // guards the map and the seconds, never held while building
   mutable std::map<std::string, std::shared_ptr<SharedSlot>> shared_;
   mutable double shared_seconds_ = 0.0;
+  mutable std::mutex field_mutex_;    // guards field_bytes_
+  mutable double field_bytes_ = 0.0;  // estimated bytes of the coverage fields built so far
 };
 
 }  // namespace trackcover::planners

@@ -63,8 +63,9 @@ void CheckScenarioResources(const Scenario& scenario);
 // uniform times on `threads` workers would pass the memory limit.
 void CheckMarginalTable(const Scenario& scenario, int num_times, int threads);
 
-// Throws ScenarioError (at coverage.cell_size) when a planner's P_d field (CoverageField) of
-// `field_bytes` beside FastCoverage at `num_times` uniform times would pass the memory limit.
+// Throws ScenarioError (at coverage.cell_size) when a planner's P_d fields (CoverageField, one
+// per radius) of `field_bytes` in all, beside FastCoverage at `num_times` uniform times, would
+// pass the memory limit.
 void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes);
 
 // "1.5e+10" style counts and "9.3 GiB" style sizes for messages.

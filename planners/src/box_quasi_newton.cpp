@@ -59,8 +59,10 @@ BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, do
           ((x.array() >= upper - eps) && (g.array() < 0.0)));
     const Eigen::VectorXd g_free = free.select(g, 0.0);
     Eigen::VectorXd d;
+    bool steepest = false;
     if (!memory.empty()) d = Direction(memory, g_free, free);
     if (memory.empty() || g_free.dot(d) >= 0.0) {
+      steepest = true;
       // No curvature yet (or it lost descent): a steepest step that moves one variable by the
       // box's width, which the search then shortens.
       memory.clear();
@@ -83,6 +85,31 @@ BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, do
       if (f_new <= fx + 1e-4 * decrease) {
         accepted = true;
         break;
+      }
+    }
+    if (accepted && steepest) {
+      // A steepest step spans the box and can jump past a nearer, better point to a flat
+      // region that still passes Armijo (an augmented Lagrangian's weight rising under stacked
+      // sensors throws them off the mass): keep halving while the merit improves.
+      bool last_is_accepted = true;
+      for (int halving = 0; halving < 40; ++halving) {
+        const Eigen::VectorXd x_half = (x + 0.5 * t * d).cwiseMax(lower).cwiseMin(upper);
+        Eigen::VectorXd g_half(x.size());
+        const double f_half = f(x_half, &g_half);
+        ++result.evaluations;
+        if (!(f_half < f_new)) {
+          last_is_accepted = false;
+          break;
+        }
+        t *= 0.5;
+        x_new = x_half;
+        g_new = std::move(g_half);
+        f_new = f_half;
+      }
+      // Callers read the latest evaluation as the accepted point's.
+      if (!last_is_accepted) {
+        f_new = f(x_new, &g_new);
+        ++result.evaluations;
       }
     }
     if (!accepted) {

@@ -2,9 +2,11 @@
 // Minimises a smooth function over a box by projected limited-memory BFGS with the two-metric
 // projection of Bertsekas (1982): variables at a bound whose gradient pushes them outward are
 // held there, the L-BFGS direction moves the others, and a backtracking Armijo search runs
-// along the projected path. Same stationary points as the projected gradient; on the
-// cumulative-sum structure of control problems (dPhi/du_k sums the future) it needs far fewer
-// iterations than a gradient step, whose conditioning grows like K^2.
+// along the projected path (a steepest step, which spans the box, keeps halving while f falls,
+// so it stops at the best point of that path rather than the first acceptable). Same stationary
+// points as the projected gradient; on the cumulative-sum structure of control problems (dPhi/du_k
+// sums the future) it needs far fewer iterations than a gradient step, whose conditioning grows
+// like K^2.
 #include <Eigen/Core>
 #include <functional>
 #include <vector>

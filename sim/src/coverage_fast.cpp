@@ -16,6 +16,7 @@
 #include "coverage_impl.hpp"
 #include "coverage_marginal.hpp"
 #include "coverage_stencil.hpp"
+#include "parallel_indices.hpp"
 
 namespace trackcover::sim {
 
@@ -35,35 +36,13 @@ FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times
   data->times = std::move(times);
   const int k_count = static_cast<int>(data->times.size());
   data->marginals.resize(k_count);
-  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(k_count, 1));
-  // Each time is independent; workers take the next index from a shared counter, so the
-  // result does not depend on the thread count. A worker's failure (bad_alloc) is rethrown here.
-  std::atomic<int> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  auto work = [&] {
-    try {
-      coverage_detail::MarginalBuilder builder(impl);
-      for (int k = next++; k < k_count; k = next++) {
-        const coverage_detail::Rect r = builder.Compute(data->times[k]);
-        data->marginals[k] =
-            coverage_detail::SharpenedForDisk(builder.Values(), r, kNegligibleMarginal);
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = k_count;
-    }
-  };
-  if (workers == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-    for (std::thread& th : pool) th.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  coverage_detail::ForEachIndexInParallel(k_count, threads, [&] {
+    return [&, builder = coverage_detail::MarginalBuilder(impl)](int k) mutable {
+      const coverage_detail::Rect r = builder.Compute(data->times[k]);
+      data->marginals[k] =
+          coverage_detail::SharpenedForDisk(builder.Values(), r, kNegligibleMarginal);
+    };
+  });
   data->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   data_ = std::move(data);

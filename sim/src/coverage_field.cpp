@@ -3,19 +3,16 @@
 #include "trackcover/sim/coverage_field.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "coverage_box.hpp"
 #include "coverage_disk.hpp"
 #include "coverage_fast_data.hpp"
 #include "coverage_stencil.hpp"
+#include "parallel_indices.hpp"
 
 namespace trackcover::sim {
 
@@ -89,32 +86,10 @@ CoverageField::CoverageField(const FastCoverage& coverage, double r, int threads
   data->grid = fast.grid;
   const int k_count = static_cast<int>(fast.marginals.size());
   data->nodes.resize(k_count);
-  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(k_count, 1));
-  // Times are independent: workers take the next index, so the tables do not depend on the
-  // thread count. A worker's failure (bad_alloc) is rethrown here.
-  std::atomic<int> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  auto work = [&] {
-    try {
-      for (int k = next++; k < k_count; k = next++) {
-        data->nodes[k] = NodeTable(fast, fast.marginals[k], r);
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = k_count;
-    }
-  };
-  if (workers == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-    for (std::thread& th : pool) th.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  // Times are independent, so the tables do not depend on the thread count.
+  coverage_detail::ForEachIndexInParallel(k_count, threads, [&] {
+    return [&](int k) { data->nodes[k] = NodeTable(fast, fast.marginals[k], r); };
+  });
   data->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   data_ = std::move(data);

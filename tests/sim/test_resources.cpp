@@ -44,6 +44,19 @@ std::string RefusedKey(const std::string& text) {
   return "";
 }
 
+trackcover::sim::Scenario Fig4Scenario() {
+  return trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                           "/scenarios/paper_fig4.yaml");
+}
+
+// paper_fig4's target (Table I) at 50 uniform times, on 2 threads.
+trackcover::sim::FastCoverage Fig4Marginals(const trackcover::sim::Scenario& scenario) {
+  const auto model = trackcover::sim::CoverageModel::Build(scenario);
+  std::vector<double> times;
+  for (int k = 1; k <= 50; ++k) times.push_back(scenario.t0 + k * (scenario.tf - scenario.t0) / 50);
+  return trackcover::sim::FastCoverage(model, times, 2);
+}
+
 }  // namespace
 
 TEST_CASE("resources: shipped scenarios and the benchmarked n = 1000, K = 500 are allowed",
@@ -90,12 +103,8 @@ TEST_CASE("resources: absurd sizes are refused at the key to change", "[resource
 
 TEST_CASE("resources: the marginal-table estimate bounds the real table", "[resources]") {
   // paper_fig4's target (Table I) at 50 uniform times: real bytes <= estimate <= 10 x real.
-  const auto scenario = trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
-                                                          "/scenarios/paper_fig4.yaml");
-  const auto model = trackcover::sim::CoverageModel::Build(scenario);
-  std::vector<double> times;
-  for (int k = 1; k <= 50; ++k) times.push_back(scenario.t0 + k * (scenario.tf - scenario.t0) / 50);
-  const trackcover::sim::FastCoverage fast(model, times, 2);
+  const auto scenario = Fig4Scenario();
+  const trackcover::sim::FastCoverage fast = Fig4Marginals(scenario);
   const double real = static_cast<double>(fast.MemoryBytes());
   const double estimate = trackcover::sim::EstimateResources(scenario, 1, 50).marginal_bytes;
   CHECK(estimate >= real);
@@ -104,12 +113,8 @@ TEST_CASE("resources: the marginal-table estimate bounds the real table", "[reso
 
 TEST_CASE("resources: a planner's coverage field is estimated from above and refused when too big",
           "[resources]") {
-  const auto scenario = trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
-                                                          "/scenarios/paper_fig4.yaml");
-  const auto model = trackcover::sim::CoverageModel::Build(scenario);
-  std::vector<double> times;
-  for (int k = 1; k <= 50; ++k) times.push_back(scenario.t0 + k * (scenario.tf - scenario.t0) / 50);
-  const trackcover::sim::FastCoverage fast(model, times, 2);
+  const auto scenario = Fig4Scenario();
+  const trackcover::sim::FastCoverage fast = Fig4Marginals(scenario);
   const double r = scenario.sensors.front().fov_radius;
   const trackcover::sim::CoverageField field(fast, r, 2);
   const double estimate = trackcover::sim::CoverageField::EstimateBytes(fast, r);

@@ -12,22 +12,55 @@ struct Correction {
   double rho;  // 1 / (y.s)
 };
 
-// The L-BFGS two-loop product -H q on the free variables only.
+// One pass of the two-loop recursion: q <- (q + c v) masked to the free variables, returning
+// next . q (the following pass's product, or 0 without `next`). The two loops read every
+// correction vector twice whatever the order; fusing the mask and the next dot product into the
+// update keeps the passes over q to one per correction (q and the vectors exceed L2 at n K of
+// 10^4 and more, so passes, not flops, are the cost).
+double MaskedUpdate(Eigen::VectorXd& q, double c, const Eigen::VectorXd& v,
+                    const Eigen::VectorXd& mask, const Eigen::VectorXd* next) {
+  double* qd = q.data();
+  const double* vd = v.data();
+  const double* md = mask.data();
+  const Eigen::Index size = q.size();
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  Eigen::Index e = 0;
+  if (next) {
+    const double* nd = next->data();
+    for (; e + 4 <= size; e += 4) {
+      for (int lane = 0; lane < 4; ++lane) {
+        qd[e + lane] = (qd[e + lane] + c * vd[e + lane]) * md[e + lane];
+        sum[lane] += nd[e + lane] * qd[e + lane];
+      }
+    }
+    for (; e < size; ++e) {
+      qd[e] = (qd[e] + c * vd[e]) * md[e];
+      sum[0] += nd[e] * qd[e];
+    }
+  } else {
+    for (; e < size; ++e) qd[e] = (qd[e] + c * vd[e]) * md[e];
+  }
+  return (sum[0] + sum[1]) + (sum[2] + sum[3]);
+}
+
+// The L-BFGS two-loop product -H q on the free variables only (mask: 1 free, 0 held).
 Eigen::VectorXd Direction(const std::deque<Correction>& memory, const Eigen::VectorXd& q_free,
-                          const Eigen::Array<bool, Eigen::Dynamic, 1>& free) {
+                          const Eigen::VectorXd& mask) {
   Eigen::VectorXd q = q_free;
-  std::vector<double> a(memory.size());
-  for (std::size_t j = memory.size(); j-- > 0;) {
-    a[j] = memory[j].rho * memory[j].s.dot(q);
-    q -= a[j] * memory[j].y;
-    q = free.select(q, 0.0);
+  const std::size_t m = memory.size();
+  std::vector<double> a(m);
+  double dot = memory[m - 1].s.dot(q);
+  for (std::size_t j = m; j-- > 0;) {
+    a[j] = memory[j].rho * dot;
+    dot = MaskedUpdate(q, -a[j], memory[j].y, mask, j > 0 ? &memory[j - 1].s : &memory[0].y);
   }
   const Correction& newest = memory.back();
-  q *= newest.s.dot(newest.y) / newest.y.squaredNorm();
-  for (std::size_t j = 0; j < memory.size(); ++j) {
-    const double b = memory[j].rho * memory[j].y.dot(q);
-    q += (a[j] - b) * memory[j].s;
-    q = free.select(q, 0.0);
+  const double scale = newest.s.dot(newest.y) / newest.y.squaredNorm();
+  q *= scale;
+  dot *= scale;  // y_0 . q after the scaling
+  for (std::size_t j = 0; j < m; ++j) {
+    const double b = memory[j].rho * dot;
+    dot = MaskedUpdate(q, a[j] - b, memory[j].s, mask, j + 1 < m ? &memory[j + 1].y : nullptr);
   }
   return -q;
 }
@@ -60,7 +93,7 @@ BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, do
     const Eigen::VectorXd g_free = free.select(g, 0.0);
     Eigen::VectorXd d;
     bool steepest = false;
-    if (!memory.empty()) d = Direction(memory, g_free, free);
+    if (!memory.empty()) d = Direction(memory, g_free, free.cast<double>().matrix());
     if (memory.empty() || g_free.dot(d) >= 0.0) {
       steepest = true;
       // No curvature yet (or it lost descent): a steepest step that moves one variable by the

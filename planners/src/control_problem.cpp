@@ -26,6 +26,11 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
   if (separation_substeps < 1) {
     throw std::invalid_argument("ControlProblem: separation_substeps must be at least 1");
   }
+  // The multiplier keys' bit fields (resource limits keep real problems far inside them).
+  if (n_ > static_cast<int>(kPairMask) ||
+      static_cast<double>(steps) * separation_substeps >= std::ldexp(1.0, 64 - 2 * kPairBits)) {
+    throw std::invalid_argument("ControlProblem: too many sensors or separation times");
+  }
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     radii_.push_back(sensor.fov_radius);
     fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
@@ -137,12 +142,29 @@ void CostateVehicle(const std::vector<sim::DiscreteDynamics>& partial, const Con
 
 }  // namespace
 
-// Whether the sorted multiplier range [first, last) holds `key`.
-template <typename It>
-bool HasKey(It first, It last, std::uint64_t key) {
-  const It it = std::partition_point(first, last, [&](const auto& e) { return e.first < key; });
-  return it != last && it->first == key;
-}
+// The pairs of one separation-time row that carry a multiplier, as bits over i * n + l: the
+// near-pair sweep asks about each pair it finds, hundreds of times per row at n = 200, and a
+// bit costs less than a binary search over the row's multipliers.
+class RowPairMarks {
+ public:
+  explicit RowPairMarks(int n) : n_(static_cast<std::size_t>(n)), bits_((n_ * n_ + 63) / 64, 0) {}
+  void Set(int i, int l, bool on) {
+    const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
+    if (on) {
+      bits_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+    } else {
+      bits_[bit / 64] &= ~(std::uint64_t{1} << (bit % 64));
+    }
+  }
+  bool Has(int i, int l) const {
+    const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
+    return (bits_[bit / 64] >> (bit % 64)) & 1u;
+  }
+
+ private:
+  std::size_t n_;
+  std::vector<std::uint64_t> bits_;
+};
 
 void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
   fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
@@ -199,18 +221,32 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
     sweep.y[a] = row[order[a]].y();
   }
   const double reach_max = 2.0 * max_radius_ + slack;
+  const double reach2 = reach_max * reach_max;
+  std::vector<int>& close = sweep.close;
+  close.resize(n_);
   for (int a = 0; a < n_; ++a) {
     const double xa = sweep.x[a];
     const double ya = sweep.y[a];
-    for (int b = a + 1; b < n_; ++b) {
+    int end = a + 1;
+    while (end < n_ && sweep.x[end] - xa <= reach_max) ++end;
+    // Within the x window, the few within reach are gathered without a branch per pair: in a
+    // crowd most of the window fails on y, at random, which a branch would mispredict.
+    int count = 0;
+    for (int b = a + 1; b < end; ++b) {
       const double dx = sweep.x[b] - xa;
-      if (dx > reach_max) break;
       const double dy = sweep.y[b] - ya;
-      if (std::abs(dy) > reach_max) continue;
+      close[count] = b;
+      count += dx * dx + dy * dy < reach2 ? 1 : 0;
+    }
+    for (int c = 0; c < count; ++c) {
+      const int b = close[c];
+      const double dx = sweep.x[b] - xa;
+      const double dy = sweep.y[b] - ya;
+      // (s_b - s_a)^2 is the pair's squared distance to the bit, whichever way round.
+      const double d2 = dx * dx + dy * dy;
       const int i = std::min(order[a], order[b]);
       const int l = std::max(order[a], order[b]);
       // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
-      const double d2 = (row[i] - row[l]).squaredNorm();
       const double full = radii_[i] + radii_[l] + slack;
       if (d2 >= full * full) continue;
       const double required = Required(m, i, l);
@@ -281,22 +317,28 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   }
   // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
   Sweep sweep;
+  RowPairMarks marks(penalised ? n_ : 0);
   auto carried = mult.gamma.begin();
   for (int m = 0; m < rows; ++m) {
     const auto row_end = std::partition_point(carried, mult.gamma.end(), [&](const auto& entry) {
       return entry.first < Key(m + 1, 0, 0);
     });
+    if (penalised) {
+      for (auto it = carried; it != row_end; ++it) {
+        const auto [row, i, l] = Unkey(it->first);
+        marks.Set(i, l, true);
+      }
+    }
     ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, sweep,
                  [&](int i, int l, double d2, double required) {
                    value.max_violation = std::max(value.max_violation, required * required - d2);
-                   if (penalised && !HasKey(carried, row_end, Key(m, i, l))) {
-                     add_pair(m, i, l, required, 0.0);
-                   }
+                   if (penalised && !marks.Has(i, l)) add_pair(m, i, l, required, 0.0);
                  });
     if (penalised) {
       for (auto it = carried; it != row_end; ++it) {
         const auto [row, i, l] = Unkey(it->first);
         add_pair(row, i, l, Required(row, i, l), it->second);
+        marks.Set(i, l, false);
       }
     }
     carried = row_end;
@@ -310,8 +352,14 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   // Costate, backward from Tf: lambda_K = C^T g_K, lambda_k = A_d^T lambda_{k+1} + C^T g_k, and
   // dPhi/du_k = B_d^T lambda_{k+1} - (2 alpha / K) u_k. A separation time inside interval k,
   // s = A_j s_k + B_j u_k, adds A_j^T C^T g to lambda_k and B_j^T C^T g to dPhi/du_k.
-  if (grad) grad->assign(steps_, std::vector<Eigen::Vector2d>(n_));
-  if (costate_b) costate_b->assign(steps_, std::vector<Eigen::Vector2d>(n_));
+  // Shaped in place: callers pass the same plans every iteration, and every entry is written.
+  const auto shape = [&](ControlPlan* plan) {
+    if (!plan) return;
+    plan->resize(steps_);
+    for (auto& row : *plan) row.resize(n_);
+  };
+  shape(grad);
+  shape(costate_b);
   const double control_weight = 2.0 * alpha_ * inv_k;
   for (int i = 0; i < n_; ++i) {
     switch (discrete_[i].ad.rows()) {
@@ -341,13 +389,24 @@ void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultiplie
   // Pairs that come within the margin of touching join with their first-order multiplier.
   std::vector<std::pair<std::uint64_t, double>> joining;
   Sweep sweep;
+  RowPairMarks marks(n_);
+  auto carried = mult.gamma.begin();
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    ForNearPairs(m, &fine[m * n_], mult.margin, sweep, [&](int i, int l, double, double) {
-      const std::uint64_t key = Key(m, i, l);
-      if (!HasKey(mult.gamma.begin(), mult.gamma.end(), key)) {
-        joining.emplace_back(key, mult.rho * gap(m, i, l));
-      }
+    const auto row_end = std::partition_point(carried, mult.gamma.end(), [&](const auto& entry) {
+      return entry.first < Key(m + 1, 0, 0);
     });
+    const auto mark = [&](bool on) {
+      for (auto it = carried; it != row_end; ++it) {
+        const auto [row, i, l] = Unkey(it->first);
+        marks.Set(i, l, on);
+      }
+    };
+    mark(true);
+    ForNearPairs(m, &fine[m * n_], mult.margin, sweep, [&](int i, int l, double, double) {
+      if (!marks.Has(i, l)) joining.emplace_back(Key(m, i, l), mult.rho * gap(m, i, l));
+    });
+    mark(false);
+    carried = row_end;
   }
   std::sort(joining.begin(), joining.end());
   std::vector<std::pair<std::uint64_t, double>> merged;

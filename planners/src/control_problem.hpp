@@ -35,8 +35,8 @@ using ControlPlan = std::vector<std::vector<Eigen::Vector2d>>;  // [k][i], k = 0
 struct SeparationMultipliers {
   double rho = 0.0;     // 1/m^2 per step
   double margin = 0.0;  // m
-  // (key, gamma) sorted by key (m * n + i) * n + l, i < l: by separation-time row m, then pair,
-  // so Evaluate walks them row by row beside the near pairs.
+  // (key, gamma) sorted by key: the bits of separation-time row m, then of i, then of l
+  // (i < l), so by row, then pair, and Evaluate walks them row by row beside the near pairs.
   std::vector<std::pair<std::uint64_t, double>> gamma;
 };
 
@@ -89,12 +89,30 @@ class ControlProblem {
   std::span<const Eigen::VectorXd> InitialStates() const { return initial_; }
   double Alpha() const { return alpha_; }
 
+  // SeparationMultipliers' keys: row m, pair (i, l), i < l.
+  // Bit fields, not (m n + i) n + l: the same order, and decoding a key (once per multiplier
+  // per evaluation, 10^5 of them at n = 200) takes shifts instead of three 64-bit divisions.
+  static constexpr int kPairBits = 17;  // sensors < 2^17 (the limit is 10^5)
+  static constexpr std::uint64_t kPairMask = (std::uint64_t{1} << kPairBits) - 1;
+  static std::uint64_t Key(int m, int i, int l) {
+    return (static_cast<std::uint64_t>(m) << (2 * kPairBits)) |
+           (static_cast<std::uint64_t>(i) << kPairBits) | static_cast<std::uint64_t>(l);
+  }
+  struct PairRow {
+    int m, i, l;
+  };
+  static PairRow Unkey(std::uint64_t key) {
+    return {static_cast<int>(key >> (2 * kPairBits)),
+            static_cast<int>((key >> kPairBits) & kPairMask), static_cast<int>(key & kPairMask)};
+  }
+
  private:
   // Scratch of the x-sweep: the sensors in x order, carried from one separation time to the
-  // next, and their coordinates in that order.
+  // next, their coordinates in that order, and a list of partners.
   struct Sweep {
     std::vector<int> order;
     std::vector<double> x, y;
+    std::vector<int> close;  // one sensor's partners within reach, in sweep order
   };
   // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
   // touching at separation-time row m: d2 the sensors' squared distance, required what
@@ -103,18 +121,6 @@ class ControlProblem {
   void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
   // The separation-time positions, row-major: fine[m * n + i].
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
-  std::uint64_t Key(int k, int i, int l) const {
-    return (static_cast<std::uint64_t>(k) * n_ + i) * n_ + l;
-  }
-  struct PairRow {
-    int m, i, l;
-  };
-  PairRow Unkey(std::uint64_t key) const {
-    const auto n = static_cast<std::uint64_t>(n_);
-    return {static_cast<int>(key / (n * n)), static_cast<int>((key / n) % n),
-            static_cast<int>(key % n)};
-  }
-
   int n_;
   int steps_;
   int substeps_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <thread>
 
@@ -80,6 +81,14 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
     std::vector<std::thread> pool;
     for (int w = 0; w < workers; ++w) pool.emplace_back(fill, w, workers);
     for (std::thread& t : pool) t.join();
+  }
+  for (const std::vector<Column>& columns : columns_) {
+    std::vector<double>& totals = column_totals_.emplace_back();
+    for (const Column& column : columns) totals.push_back(column.tail.front());
+    std::vector<int>& order = by_total_.emplace_back(totals.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return totals[a] > totals[b]; });
   }
 
   if (options.value == GreedyValue::kArrival) {
@@ -194,15 +203,19 @@ GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
     for (int v : takers) {
       const int ri = kinds[v].radius;
       const double r = radii_[ri];
-      for (std::size_t c = 0; c < candidates_.size(); ++c) {
+      const std::vector<double>& totals = column_totals_[ri];
+      for (const int c : by_total_[ri]) {
+        if (totals[c] < best_value) break;  // this and every later one cannot reach the best
         if (clearance[c] < r || !in_range[c]) continue;
-        if (columns_[ri][c].tail.front() <= best_value) continue;  // cannot beat the best
         const int first = FirstStep(kinds[v], starts[v], candidates_[c]);
-        const double value = ColumnValue(ri, static_cast<int>(c), first);
-        if (value > best_value) {
+        const double value = ColumnValue(ri, c, first);
+        // The best value's first (vehicle, candidate) in index order, as a scan in that
+        // order would keep: the same sites whatever order the candidates are visited in.
+        if (value > best_value ||
+            (value == best_value && std::pair(v, c) < std::pair(best_vehicle, best_candidate))) {
           best_value = value;
           best_vehicle = v;
-          best_candidate = static_cast<int>(c);
+          best_candidate = c;
         }
       }
     }

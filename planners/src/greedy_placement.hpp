@@ -75,8 +75,13 @@ class GreedyPrecomputation {
   int steps_ = 0;   // K
   int stride_ = 1;  // world steps per column block
   std::vector<Eigen::Vector2d> candidates_;
-  std::vector<double> radii_;                   // distinct FoV radii
-  std::vector<std::vector<Column>> columns_;    // [radius][candidate]
+  std::vector<double> radii_;                 // distinct FoV radii
+  std::vector<std::vector<Column>> columns_;  // [radius][candidate]
+  // columns_[radius][candidate].tail.front(), contiguous, and the candidates by it, largest
+  // first: a site's value never exceeds its total, so Place's scan, for every free vehicle in
+  // every round (n^2 C at n = 200), stops at the first total below the best value found.
+  std::vector<std::vector<double>> column_totals_;
+  std::vector<std::vector<int>> by_total_;
   std::vector<sim::VehicleDynamics> dynamics_;  // distinct dynamics (kArrival only)
   std::vector<ArrivalTable> tables_;            // one per dynamics_
 };

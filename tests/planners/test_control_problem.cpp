@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <array>
 #include <catch2/catch.hpp>
+#include <map>
 #include <random>
 
 #include "box_quasi_newton.hpp"
@@ -40,6 +41,21 @@ std::vector<Eigen::VectorXd> InitialStates(const sim::Scenario& s) {
     starts.push_back(x);
   }
   return starts;
+}
+
+// Calls f(m, i, l, gap) for every separation time m and pair i < l of `fine`, with
+// gap = Required + margin - distance (> 0: within the margin of touching).
+template <typename F>
+void ForEveryPairTime(const planners::ControlProblem& problem, const sim::NetworkPositions& fine,
+                      double margin, F&& f) {
+  for (std::size_t m = 0; m < fine.size(); ++m) {
+    for (int i = 0; i < problem.NumVehicles(); ++i) {
+      for (int l = i + 1; l < problem.NumVehicles(); ++l) {
+        const int row = static_cast<int>(m);
+        f(row, i, l, problem.Required(row, i, l) + margin - (fine[m][i] - fine[m][l]).norm());
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -151,17 +167,37 @@ TEST_CASE("the pair search finds every pair a brute-force search finds", "[contr
   multipliers.rho = 0.5;
   multipliers.margin = 0.1;
   double expected = 0.0;
-  for (std::size_t m = 0; m < fine.size(); ++m) {
-    for (int i = 0; i < problem.NumVehicles(); ++i) {
-      for (int l = i + 1; l < problem.NumVehicles(); ++l) {
-        const double gap = problem.Required(static_cast<int>(m), i, l) + multipliers.margin -
-                           (fine[m][i] - fine[m][l]).norm();
-        if (gap > 0.0) expected += multipliers.rho * gap * gap / 2.0;
-      }
-    }
-  }
+  ForEveryPairTime(problem, fine, multipliers.margin, [&](int, int, int, double gap) {
+    if (gap > 0.0) expected += multipliers.rho * gap * gap / 2.0;
+  });
   expected /= 5.0 * steps;  // per separation time of an interval, per interval
   CHECK(problem.Evaluate(u, multipliers).penalty == Approx(expected).epsilon(1e-12));
+
+  // With multipliers, every carried pair counts once with its gamma and every other pair within
+  // the margin once with none: psi = (max(0, gamma + rho gap)^2 - gamma^2) / (2 rho). A plan
+  // moved from the one the multipliers came from, so some carried pairs have parted.
+  problem.UpdateMultipliers(u, multipliers);
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = (v + Eigen::Vector2d(control(rng), control(rng))) / 2;
+  }
+  const sim::NetworkPositions moved = problem.FineRollout(u);
+  std::map<std::uint64_t, double> gamma(multipliers.gamma.begin(), multipliers.gamma.end());
+  REQUIRE(gamma.size() > 1000);
+  int carried_apart = 0, joining = 0;
+  double augmented = 0.0;
+  ForEveryPairTime(problem, moved, multipliers.margin, [&](int m, int i, int l, double gap) {
+    const auto it = gamma.find(planners::ControlProblem::Key(m, i, l));
+    const double g = it == gamma.end() ? 0.0 : it->second;
+    if (it == gamma.end() && gap <= 0.0) return;
+    carried_apart += it != gamma.end() && gap <= 0.0 ? 1 : 0;
+    joining += it == gamma.end() ? 1 : 0;
+    const double active = std::max(0.0, g + multipliers.rho * gap);
+    augmented += (active * active - g * g) / (2.0 * multipliers.rho);
+  });
+  REQUIRE(carried_apart > 0);
+  REQUIRE(joining > 0);
+  augmented /= 5.0 * steps;
+  CHECK(problem.Evaluate(u, multipliers).penalty == Approx(augmented).epsilon(1e-12));
 }
 
 TEST_CASE("the box quasi-Newton solver meets the optimality conditions of a convex problem",

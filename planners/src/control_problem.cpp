@@ -147,14 +147,20 @@ void CostateVehicle(const std::vector<sim::DiscreteDynamics>& partial, const Con
 // bit costs less than a binary search over the row's multipliers.
 class RowPairMarks {
  public:
+  using Multipliers = std::vector<std::pair<std::uint64_t, double>>;
   explicit RowPairMarks(int n) : n_(static_cast<std::size_t>(n)), bits_((n_ * n_ + 63) / 64, 0) {}
-  void Set(int i, int l, bool on) {
-    const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
-    if (on) {
-      bits_[bit / 64] |= std::uint64_t{1} << (bit % 64);
-    } else {
-      bits_[bit / 64] &= ~(std::uint64_t{1} << (bit % 64));
-    }
+  // Marks the pairs of row m's multipliers, the range that starts at `first`, and returns its end.
+  Multipliers::const_iterator Mark(Multipliers::const_iterator first,
+                                   Multipliers::const_iterator last, int m) {
+    const auto end = std::partition_point(first, last, [&](const auto& entry) {
+      return entry.first < ControlProblem::Key(m + 1, 0, 0);
+    });
+    Set(first, end, true);
+    return end;
+  }
+  // Clears what Mark(first, ...) marked.
+  void Clear(Multipliers::const_iterator first, Multipliers::const_iterator end) {
+    Set(first, end, false);
   }
   bool Has(int i, int l) const {
     const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
@@ -162,6 +168,18 @@ class RowPairMarks {
   }
 
  private:
+  void Set(Multipliers::const_iterator first, Multipliers::const_iterator end, bool on) {
+    for (auto it = first; it != end; ++it) {
+      const auto [m, i, l] = ControlProblem::Unkey(it->first);
+      const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
+      if (on) {
+        bits_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      } else {
+        bits_[bit / 64] &= ~(std::uint64_t{1} << (bit % 64));
+      }
+    }
+  }
+
   std::size_t n_;
   std::vector<std::uint64_t> bits_;
 };
@@ -318,29 +336,19 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
   Sweep sweep;
   RowPairMarks marks(penalised ? n_ : 0);
-  auto carried = mult.gamma.begin();
+  auto carried = mult.gamma.cbegin();
   for (int m = 0; m < rows; ++m) {
-    const auto row_end = std::partition_point(carried, mult.gamma.end(), [&](const auto& entry) {
-      return entry.first < Key(m + 1, 0, 0);
-    });
-    if (penalised) {
-      for (auto it = carried; it != row_end; ++it) {
-        const auto [row, i, l] = Unkey(it->first);
-        marks.Set(i, l, true);
-      }
-    }
+    const auto row_end = penalised ? marks.Mark(carried, mult.gamma.cend(), m) : carried;
     ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, sweep,
                  [&](int i, int l, double d2, double required) {
                    value.max_violation = std::max(value.max_violation, required * required - d2);
                    if (penalised && !marks.Has(i, l)) add_pair(m, i, l, required, 0.0);
                  });
-    if (penalised) {
-      for (auto it = carried; it != row_end; ++it) {
-        const auto [row, i, l] = Unkey(it->first);
-        add_pair(row, i, l, Required(row, i, l), it->second);
-        marks.Set(i, l, false);
-      }
+    for (auto it = carried; it != row_end; ++it) {
+      const auto [row, i, l] = Unkey(it->first);
+      add_pair(row, i, l, Required(row, i, l), it->second);
     }
+    marks.Clear(carried, row_end);
     carried = row_end;
   }
   value.coverage *= inv_k;
@@ -390,22 +398,13 @@ void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultiplie
   std::vector<std::pair<std::uint64_t, double>> joining;
   Sweep sweep;
   RowPairMarks marks(n_);
-  auto carried = mult.gamma.begin();
+  auto carried = mult.gamma.cbegin();
   for (int m = 0; m < steps_ * substeps_; ++m) {
-    const auto row_end = std::partition_point(carried, mult.gamma.end(), [&](const auto& entry) {
-      return entry.first < Key(m + 1, 0, 0);
-    });
-    const auto mark = [&](bool on) {
-      for (auto it = carried; it != row_end; ++it) {
-        const auto [row, i, l] = Unkey(it->first);
-        marks.Set(i, l, on);
-      }
-    };
-    mark(true);
+    const auto row_end = marks.Mark(carried, mult.gamma.cend(), m);
     ForNearPairs(m, &fine[m * n_], mult.margin, sweep, [&](int i, int l, double, double) {
       if (!marks.Has(i, l)) joining.emplace_back(Key(m, i, l), mult.rho * gap(m, i, l));
     });
-    mark(false);
+    marks.Clear(carried, row_end);
     carried = row_end;
   }
   std::sort(joining.begin(), joining.end());

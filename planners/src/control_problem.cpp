@@ -35,10 +35,21 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
     radii_.push_back(sensor.fov_radius);
     fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
     max_radius_ = std::max(max_radius_, sensor.fov_radius);
-    discrete_.push_back(sim::Discretize(sensor.dynamics, dt_));
+    dynamics_.push_back(sensor.dynamics);
+  }
+  Discretise();
+}
+
+void ControlProblem::Discretise() {
+  discrete_.clear();
+  partial_.clear();
+  ramps_.clear();
+  ramp_rows_ = 0;
+  for (const sim::VehicleDynamics& dynamics : dynamics_) {
+    discrete_.push_back(sim::Discretize(dynamics, dt_));
     std::vector<sim::DiscreteDynamics> partial;
     for (int j = 0; j + 1 < substeps_; ++j) {
-      partial.push_back(sim::Discretize(sensor.dynamics, dt_ * (j + 1) / substeps_));
+      partial.push_back(sim::Discretize(dynamics, dt_ * (j + 1) / substeps_));
     }
     partial.push_back(discrete_.back());
     partial_.push_back(std::move(partial));
@@ -48,7 +59,7 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
   // rows of B_d(t) (any unit direction fits the box).
   const double fine_dt = dt_ / substeps_;
   auto reach = [&](int i, double t) {
-    const sim::DiscreteDynamics d = sim::Discretize(scenario.sensors[i].dynamics, t);
+    const sim::DiscreteDynamics d = sim::Discretize(dynamics_[i], t);
     return Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff();
   };
   for (int i = 0; i < n_; ++i) {
@@ -66,6 +77,26 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
       ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
     }
   }
+}
+
+bool ControlProblem::CanCoarsen(int factor) const {
+  return factor > 1 && steps_ % factor == 0 && first_step_ % factor == 0;
+}
+
+ControlProblem ControlProblem::Coarsened(int factor) const {
+  if (!CanCoarsen(factor)) {
+    throw std::invalid_argument(
+        "ControlProblem::Coarsened: the factor must exceed 1 and divide the steps and the first "
+        "step");
+  }
+  ControlProblem coarse = *this;  // the same vehicles, starts and coverage fields
+  coarse.steps_ = steps_ / factor;
+  coarse.first_step_ = first_step_ / factor;
+  coarse.stride_ = stride_ * factor;
+  coarse.dt_ = dt_ * factor;
+  coarse.substeps_ = substeps_ * factor;  // the same separation times, so the same rows
+  coarse.Discretise();
+  return coarse;
 }
 
 double ControlProblem::Required(int m, int i, int l) const {
@@ -222,30 +253,34 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
     order.resize(n_);
     std::iota(order.begin(), order.end(), 0);
   }
-  const auto before = [&](int a, int b) {
-    return row[a].x() < row[b].x() || (row[a].x() == row[b].x() && a < b);
-  };
-  for (int a = 1; a < n_; ++a) {
-    const int moving = order[a];
-    int b = a;
-    for (; b > 0 && before(moving, order[b - 1]); --b) order[b] = order[b - 1];
-    order[b] = moving;
-  }
-  // Coordinates in sweep order: the inner loop reads them in sequence, not through `order`.
+  // The keys in the previous row's order, sorted along with it: the comparisons read them in
+  // sequence, not through `order`.
   sweep.x.resize(n_);
   sweep.y.resize(n_);
-  for (int a = 0; a < n_; ++a) {
-    sweep.x[a] = row[order[a]].x();
-    sweep.y[a] = row[order[a]].y();
+  for (int a = 0; a < n_; ++a) sweep.x[a] = row[order[a]].x();
+  for (int a = 1; a < n_; ++a) {
+    const int moving = order[a];
+    const double key = sweep.x[a];
+    int b = a;
+    for (; b > 0 && (key < sweep.x[b - 1] || (key == sweep.x[b - 1] && moving < order[b - 1]));
+         --b) {
+      order[b] = order[b - 1];
+      sweep.x[b] = sweep.x[b - 1];
+    }
+    order[b] = moving;
+    sweep.x[b] = key;
   }
+  for (int a = 0; a < n_; ++a) sweep.y[a] = row[order[a]].y();
   const double reach_max = 2.0 * max_radius_ + slack;
   const double reach2 = reach_max * reach_max;
   std::vector<int>& close = sweep.close;
   close.resize(n_);
+  int end = 0;
   for (int a = 0; a < n_; ++a) {
     const double xa = sweep.x[a];
     const double ya = sweep.y[a];
-    int end = a + 1;
+    // The window's end only moves right as a does (x is sorted).
+    end = std::max(end, a + 1);
     while (end < n_ && sweep.x[end] - xa <= reach_max) ++end;
     // Within the x window, the few within reach are gathered without a branch per pair: in a
     // crowd most of the window fails on y, at random, which a branch would mispredict.
@@ -326,7 +361,7 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
     for (int i = 0; i < n_; ++i) {
       // The next interval's look-up for this sensor, n look-ups ahead: the tables of a long
       // horizon are far larger than the caches.
-      if (k + 1 < steps_) fields_[i]->Prefetch(first_step_ + k + 1, at(m + h, i));
+      if (k + 1 < steps_) fields_[i]->Prefetch(FieldTime(k + 1), at(m + h, i));
       Eigen::Vector2d dp;
       value.coverage += Pd(k, i, at(m, i), want_grad ? &dp : nullptr);
       if (want_grad) g[m * n_ + i] += inv_k * dp;

@@ -83,9 +83,16 @@ class ControlProblem {
   const std::vector<double>& Radii() const { return radii_; }
   // P_d of sensor i at t_{k+1} of this problem (k = 0..steps-1), as Evaluate sees it.
   double Pd(int k, int i, const Eigen::Vector2d& s, Eigen::Vector2d* grad = nullptr) const {
-    return fields_[i]->Pd(first_step_ + k, s, grad);
+    return fields_[i]->Pd(FieldTime(k), s, grad);
   }
-  int FirstStep() const { return first_step_; }
+
+  // The same problem with each control held for `factor` of these intervals: steps / factor
+  // intervals, P_d at every factor-th time of this problem, separation at the same times as
+  // here (so the separation rows, and a multiplier's key, mean the same in both). A plan of the
+  // coarse problem, each control repeated `factor` times, is a plan of this one with the same
+  // trajectory. It shares this problem's coverage fields (no precomputation).
+  bool CanCoarsen(int factor) const;  // factor > 1 divides the steps and the first step
+  ControlProblem Coarsened(int factor) const;
   std::span<const Eigen::VectorXd> InitialStates() const { return initial_; }
   double Alpha() const { return alpha_; }
 
@@ -119,10 +126,16 @@ class ControlProblem {
   // Required(m, i, l) returns. `sweep` carries the x order from one row to the next.
   template <typename F>
   void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
+  // The coverage field's time index of t_{k+1}: this problem's grid coarsens the field's by
+  // stride_.
+  int FieldTime(int k) const { return (first_step_ + k + 1) * stride_ - 1; }
+  // discrete_, partial_ and the ramps from dynamics_, dt_, substeps_ and steps_.
+  void Discretise();
   // The separation-time positions, row-major: fine[m * n + i].
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
   int n_;
   int steps_;
+  int stride_ = 1;  // field times per interval
   int substeps_;
   int first_step_;
   double dt_;
@@ -130,6 +143,7 @@ class ControlProblem {
   double max_radius_;
   std::vector<double> radii_;
   std::vector<Eigen::VectorXd> initial_;
+  std::vector<sim::VehicleDynamics> dynamics_;
   std::vector<sim::DiscreteDynamics> discrete_;
   std::vector<std::vector<sim::DiscreteDynamics>> partial_;  // [i][j]: over (j + 1) / h of a step
   // Required distance per row while a pair that starts too close parts; key i * n + l.

@@ -134,11 +134,13 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
 }  // namespace
 
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
-                     const VimSettings& settings, double give_up_below) {
+                     const VimSettings& settings, double give_up_below,
+                     const SeparationMultipliers* start_multipliers) {
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
   multipliers.margin = settings.margin;
+  if (start_multipliers) multipliers = *start_multipliers;
   ControlPlan u = std::move(initial);
   for (auto& row : u) {
     for (Eigen::Vector2d& v : row) v = v.cwiseMax(-1.0).cwiseMin(1.0);
@@ -170,6 +172,7 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
   }
   result.controls = std::move(u);
   result.value = value;
+  result.multipliers = std::move(multipliers);
   return result;
 }
 
@@ -184,7 +187,33 @@ bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const Proble
   return rank(run) > rank(other);
 }
 
-VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+namespace {
+
+// The account of `before` then `after` (histories one after the other, counts summed) on the
+// plan and value of `kept`, one of the two.
+VimResult Joined(const VimResult& before, const VimResult& after, const VimResult& kept) {
+  VimResult joined = kept;
+  joined.iterations = before.iterations + after.iterations;
+  joined.rounds = before.rounds + after.rounds;
+  joined.evaluations = before.evaluations + after.evaluations;
+  const auto join = [](std::vector<double> first, const std::vector<double>& second) {
+    first.insert(first.end(), second.begin(), second.end());
+    return first;
+  };
+  joined.merit_history = join(before.merit_history, after.merit_history);
+  joined.coverage_history = join(before.coverage_history, after.coverage_history);
+  joined.violation_history = join(before.violation_history, after.violation_history);
+  joined.control_change_history = join(before.control_change_history, after.control_change_history);
+  joined.round_starts = before.round_starts;
+  for (const int round_start : after.round_starts) {
+    joined.round_starts.push_back(round_start + static_cast<int>(before.merit_history.size()));
+  }
+  return joined;
+}
+
+// RunVimOnce, and the restart described at VimSettings::restart_rho, on one time grid.
+VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
+                         const VimSettings& settings) {
   const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
   VimResult result = RunVimOnce(
       problem, initial, settings,
@@ -201,28 +230,49 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   // sensors kept apart from the first iteration.
   VimSettings apart = settings;
   apart.initial_rho = settings.restart_rho;
-  VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
+  const VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
   const bool take_restart =
       RanksAbove(restarted.value, result.value, start, settings.max_violation);
-  // The account covers both runs: histories one after the other, iterations summed.
-  VimResult combined = take_restart ? restarted : result;
-  combined.iterations = result.iterations + restarted.iterations;
-  combined.rounds = result.rounds + restarted.rounds;
-  combined.evaluations = result.evaluations + restarted.evaluations;
-  const auto joined = [](std::vector<double> first, const std::vector<double>& second) {
-    first.insert(first.end(), second.begin(), second.end());
-    return first;
-  };
-  combined.merit_history = joined(result.merit_history, restarted.merit_history);
-  combined.coverage_history = joined(result.coverage_history, restarted.coverage_history);
-  combined.violation_history = joined(result.violation_history, restarted.violation_history);
-  combined.control_change_history =
-      joined(result.control_change_history, restarted.control_change_history);
-  combined.round_starts = result.round_starts;
-  for (const int round_start : restarted.round_starts) {
-    combined.round_starts.push_back(round_start + static_cast<int>(result.merit_history.size()));
+  return Joined(result, restarted, take_restart ? restarted : result);
+}
+
+}  // namespace
+
+VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+  const int steps = problem.NumSteps();
+  const int factor = settings.coarse_steps > 0 && steps % settings.coarse_steps == 0
+                         ? steps / settings.coarse_steps
+                         : 1;
+  if (!problem.CanCoarsen(factor)) return RunVimOneLevel(problem, std::move(initial), settings);
+  const ControlProblem coarse = problem.Coarsened(factor);
+  const int n = problem.NumVehicles();
+  // The start's block means, the coarse solution, then each of its controls held `factor` times.
+  ControlPlan coarse_initial(coarse.NumSteps(), std::vector<Eigen::Vector2d>(n));
+  for (int c = 0; c < coarse.NumSteps(); ++c) {
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (int k = c * factor; k < (c + 1) * factor; ++k) sum += initial[k][i] / factor;
+      coarse_initial[c][i] = sum;
+    }
   }
-  return combined;
+  const VimResult coarse_result = RunVimOneLevel(coarse, std::move(coarse_initial), settings);
+  ControlPlan held(steps);
+  for (int k = 0; k < steps; ++k) held[k] = coarse_result.controls[k / factor];
+  // Same separation rows in both problems: the multipliers carry over as they are.
+  VimSettings refine = settings;
+  refine.max_iterations = settings.refine_iterations;
+  VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),
+                                 &coarse_result.multipliers);
+  // A refinement that ends below the held coarse plan (in J, or in separation) gives it back.
+  VimResult held_result;
+  held_result.controls = std::move(held);
+  held_result.value = problem.Evaluate(held_result.controls, SeparationMultipliers{});
+  held_result.converged = coarse_result.converged;
+  const bool keep_refined =
+      !RanksAbove(held_result.value, refined.value, held_result.value, settings.max_violation);
+  VimResult joined = Joined(coarse_result, refined, keep_refined ? refined : held_result);
+  joined.levels = 2;
+  return joined;
 }
 
 }  // namespace trackcover::planners

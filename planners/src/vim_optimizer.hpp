@@ -46,6 +46,15 @@ struct VimSettings {
   // 0.002 against the first round's 3.6; the restart keeps 0.90).
   double restart_loss = 0.5;
   double margin = 0.01;  // m kept beyond r_i + r_l, so a finite weight reaches c_il <= 0
+  // Coarse to fine: when K is a multiple of coarse_steps above it, RunVim first solves the
+  // problem with each control held K / coarse_steps intervals (ControlProblem::Coarsened: P_d at
+  // the coarse times, separation at every time of K), then refines at K from that plan and its
+  // multipliers, refine_iterations in the first round. One iteration at K = 500 reads five times
+  // the coverage tables of one at K = 100, and the coarse plan is most of the way (paper_fig5:
+  // n = 20, K = 500 in 2.2x less time, J 0.5% lower; n = 9 and 50 higher, docs/vim.md).
+  // 0: a single level.
+  int coarse_steps = 100;
+  int refine_iterations = 100;
 };
 
 struct VimResult {
@@ -54,6 +63,7 @@ struct VimResult {
   int iterations = 0;
   int rounds = 0;
   int evaluations = 0;  // of Phi and its gradient
+  int levels = 1;       // 2: coarse to fine
   bool converged = false;
   double first_round_coverage = 0.0;  // J on the planner grid after the first round
   // Per accepted iteration (the first entry is the start, and each multiplier update adds one):
@@ -62,21 +72,25 @@ struct VimResult {
   std::vector<double> violation_history;       // max c_il, m^2
   std::vector<double> control_change_history;  // max |u change| (0 for the start and updates)
   std::vector<int> round_starts;               // index where each round begins
+  SeparationMultipliers multipliers;           // at the end
 };
 
-// One augmented-Lagrangian run from `initial` at settings.initial_rho. It gives up after a
-// later round whose J is below `give_up_below` while the separation is still violated: parting
-// the sensors rarely wins coverage back, so RunVim's restart is then the better use of the time.
+// One augmented-Lagrangian run from `initial` at settings.initial_rho (or from `multipliers`,
+// their weight included, when given). It gives up after a later round whose J is below
+// `give_up_below` while the separation is still violated: parting the sensors rarely wins
+// coverage back, so RunVim's restart is then the better use of the time.
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
                      const VimSettings& settings,
-                     double give_up_below = -std::numeric_limits<double>::infinity());
+                     double give_up_below = -std::numeric_limits<double>::infinity(),
+                     const SeparationMultipliers* multipliers = nullptr);
 // Which of two runs from `start` RunVim keeps: ranked by being no worse than the start in J and
 // in separation, then by being separated (max_violation), then by J. A baseline's start may
 // itself cross FoVs (at n = 200 greedy's transits overlap by ~100 m^2): a run that keeps its J
 // and cuts that to a few m^2 beats both the start and a separated run that ends below it.
 bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
                 double max_violation);
-// RunVimOnce, and the restart described at VimSettings::restart_rho.
+// RunVimOnce, and the restart described at VimSettings::restart_rho; coarse to fine when
+// VimSettings::coarse_steps applies. The result's histories and counts cover every run, in order.
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings);
 
 }  // namespace trackcover::planners

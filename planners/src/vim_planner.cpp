@@ -65,6 +65,22 @@ PlannerEntry VimPlannerEntry() {
                           {},
                           "a round ends when Phi changes by less than this (relative) in three "
                           "iterations running, or no control moves by more than this"});
+  entry.params.push_back({"coarse_steps",
+                          ParamType::kInt,
+                          "100",
+                          0.0,
+                          1e6,
+                          {},
+                          "coarse to fine: when K is a multiple of this above it, solve first "
+                          "with each control held K / coarse_steps intervals, then refine at K "
+                          "(0: a single level)"});
+  entry.params.push_back({"refine_iterations",
+                          ParamType::kInt,
+                          "100",
+                          1.0,
+                          1e6,
+                          {},
+                          "iterations of the first round at K after the coarse solution"});
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;
@@ -77,6 +93,8 @@ PlannerEntry VimPlannerEntry() {
     settings.max_rounds = values.Int("max_rounds");
     settings.tolerance_merit = values.Double("tolerance");
     settings.tolerance_control = values.Double("tolerance");
+    settings.coarse_steps = values.Int("coarse_steps");
+    settings.refine_iterations = values.Int("refine_iterations");
     return std::make_unique<OptimalControlPlanner>(
         "vim", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           VimResult r = RunVim(problem, std::move(initial), settings);

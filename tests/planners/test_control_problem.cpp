@@ -33,6 +33,21 @@ sim::Scenario CrowdedScenario(const sim::VehicleDynamics& dynamics) {
   return s;
 }
 
+// Three sensors on a still target's mass over 1.2 s (12 world steps), FoVs overlapping: P_d,
+// control cost and separation all count.
+sim::Scenario HuddleScenario() {
+  sim::Scenario s = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 1.2);
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(94, 100), Eigen::Vector2d(103, 104), Eigen::Vector2d(101, 95)}) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = sim::VehicleDynamics::DoubleIntegrator(4.0, 0.5);
+    sensor.initial_position = p;
+    s.sensors.push_back(sensor);
+  }
+  return s;
+}
+
 std::vector<Eigen::VectorXd> InitialStates(const sim::Scenario& s) {
   std::vector<Eigen::VectorXd> starts;
   for (const sim::SensorSpec& sensor : s.sensors) {
@@ -64,42 +79,95 @@ TEST_CASE("the costate gradient matches finite differences with separation insid
           "[control]") {
   for (const sim::VehicleDynamics& dynamics : {sim::VehicleDynamics::SingleIntegrator(4.0),
                                                sim::VehicleDynamics::DoubleIntegrator(3.0, 0.5)}) {
-    const sim::Scenario scenario = CrowdedScenario(dynamics);
-    const planners::PlanningContext context(scenario);
-    const int steps = 10;  // 4 world steps per control, separation checked at each
-    const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
-                                           steps, 0.05, 4);
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> uniform(-0.8, 0.8);
-    planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(3));
-    for (auto& row : u) {
-      for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
-    }
-    planners::SeparationMultipliers multipliers;
-    multipliers.rho = 0.3;
-    multipliers.margin = 0.2;
-    problem.UpdateMultipliers(u, multipliers);  // some pairs carry a gamma, others only rho
-    REQUIRE_FALSE(multipliers.gamma.empty());
-    planners::ControlPlan grad;
-    const planners::ProblemValue value = problem.Evaluate(u, multipliers, &grad);
-    REQUIRE(value.coverage == 0.0);
-    REQUIRE(value.penalty > 0.0);
-    const double h = 1e-6;
-    for (int k = 0; k < steps; ++k) {
-      for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 2; ++c) {
-          planners::ControlPlan plus = u, minus = u;
-          plus[k][i][c] += h;
-          minus[k][i][c] -= h;
-          const double numeric = (problem.Evaluate(plus, multipliers).merit -
-                                  problem.Evaluate(minus, multipliers).merit) /
-                                 (2 * h);
-          INFO("k " << k << " i " << i << " c " << c << " nx " << dynamics.StateDim());
-          CHECK(grad[k][i][c] == Approx(numeric).margin(1e-8).epsilon(1e-5));
+    for (const int coarsening : {1, 2}) {
+      const sim::Scenario scenario = CrowdedScenario(dynamics);
+      const planners::PlanningContext context(scenario);
+      // 4 world steps per control, separation checked at each; coarsened, 8 per control.
+      const planners::ControlProblem fine(context, scenario, InitialStates(scenario), 10, 0, 10,
+                                          0.05, 4);
+      const planners::ControlProblem problem = coarsening > 1 ? fine.Coarsened(coarsening) : fine;
+      const int steps = problem.NumSteps();
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> uniform(-0.8, 0.8);
+      planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(3));
+      for (auto& row : u) {
+        for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
+      }
+      planners::SeparationMultipliers multipliers;
+      multipliers.rho = 0.3;
+      multipliers.margin = 0.2;
+      problem.UpdateMultipliers(u, multipliers);  // some pairs carry a gamma, others only rho
+      REQUIRE_FALSE(multipliers.gamma.empty());
+      planners::ControlPlan grad;
+      const planners::ProblemValue value = problem.Evaluate(u, multipliers, &grad);
+      REQUIRE(value.coverage == 0.0);
+      REQUIRE(value.penalty > 0.0);
+      const double h = 1e-6;
+      for (int k = 0; k < steps; ++k) {
+        for (int i = 0; i < 3; ++i) {
+          for (int c = 0; c < 2; ++c) {
+            planners::ControlPlan plus = u, minus = u;
+            plus[k][i][c] += h;
+            minus[k][i][c] -= h;
+            const double numeric = (problem.Evaluate(plus, multipliers).merit -
+                                    problem.Evaluate(minus, multipliers).merit) /
+                                   (2 * h);
+            INFO("k " << k << " i " << i << " c " << c << " nx " << dynamics.StateDim()
+                      << " coarsening " << coarsening);
+            CHECK(grad[k][i][c] == Approx(numeric).margin(1e-8).epsilon(1e-5));
+          }
         }
       }
     }
   }
+}
+
+TEST_CASE("a coarsened problem is the fine one with each control held", "[control]") {
+  const sim::Scenario scenario = HuddleScenario();
+  const planners::PlanningContext context(scenario);
+  const int factor = 3;
+  const planners::ControlProblem fine(context, scenario, InitialStates(scenario), 12, 0, 12, 0.05,
+                                      1);
+  CHECK_THROWS_AS(fine.Coarsened(5), std::invalid_argument);  // 5 does not divide 12
+  CHECK_THROWS_AS(fine.Coarsened(1), std::invalid_argument);
+  const planners::ControlProblem coarse = fine.Coarsened(factor);
+  REQUIRE(coarse.NumSteps() == 4);
+  REQUIRE(coarse.SeparationSubsteps() == factor);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  planners::ControlPlan coarse_plan(4, std::vector<Eigen::Vector2d>(3));
+  for (auto& row : coarse_plan) {
+    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
+  }
+  planners::ControlPlan held;
+  for (int k = 0; k < 12; ++k) held.push_back(coarse_plan[k / factor]);
+  // The same trajectory at the same separation times.
+  const sim::NetworkPositions coarse_rows = coarse.FineRollout(coarse_plan);
+  const sim::NetworkPositions fine_rows = fine.FineRollout(held);
+  REQUIRE(coarse_rows.size() == fine_rows.size());
+  for (std::size_t m = 0; m < fine_rows.size(); ++m) {
+    for (int i = 0; i < 3; ++i) CHECK((coarse_rows[m][i] - fine_rows[m][i]).norm() < 1e-9);
+  }
+  planners::SeparationMultipliers multipliers;
+  multipliers.rho = 0.1;
+  multipliers.margin = 0.5;
+  fine.UpdateMultipliers(held, multipliers);
+  REQUIRE_FALSE(multipliers.gamma.empty());
+  const planners::ProblemValue c = coarse.Evaluate(coarse_plan, multipliers);
+  const planners::ProblemValue f = fine.Evaluate(held, multipliers);
+  REQUIRE(f.max_violation > 0.0);
+  // Control cost, separation term and violation are the fine problem's ...
+  CHECK(c.control_cost == Approx(f.control_cost).epsilon(1e-12));
+  CHECK(c.penalty == Approx(f.penalty).epsilon(1e-9));
+  CHECK(c.max_violation == Approx(f.max_violation).epsilon(1e-9));
+  // ... and P_d is the fine problem's at every factor-th time, the coarse interval ends.
+  double coverage = 0.0;
+  for (int k = factor - 1; k < 12; k += factor) {
+    for (int i = 0; i < 3; ++i) coverage += fine.Pd(k, i, fine_rows[k][i]);
+  }
+  coverage /= 4;
+  REQUIRE(coverage > 0.1);
+  CHECK(c.coverage == Approx(coverage).epsilon(1e-9));
 }
 
 TEST_CASE("separation counts the times inside a control interval", "[control]") {
@@ -257,4 +325,34 @@ TEST_CASE("vim keeps the run that is no worse than its start, then the separated
   CHECK_FALSE(planners::RanksAbove(value(0.40, 0.0), value(0.45, 0.0), apart_start, kTolerance));
   // Within the tolerance counts as separated.
   CHECK(planners::RanksAbove(value(0.40, 5e-4), value(0.39, 0.0), apart_start, kTolerance));
+}
+
+TEST_CASE("coarse-to-fine vim never lowers the merit within a round, on either level", "[vim]") {
+  const sim::Scenario scenario = HuddleScenario();
+  const planners::PlanningContext context(scenario);
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), 12, 0, 12,
+                                         1e-4, 1);
+  planners::VimSettings settings;
+  settings.coarse_steps = 4;
+  const planners::ControlPlan zero(12, std::vector<Eigen::Vector2d>(3, Eigen::Vector2d::Zero()));
+  const planners::VimResult result = planners::RunVim(problem, zero, settings);
+  REQUIRE(result.levels == 2);
+  REQUIRE(result.rounds >= 2);
+  REQUIRE(static_cast<int>(result.round_starts.size()) == result.rounds);
+  const auto& merit = result.merit_history;
+  for (std::size_t r = 0; r < result.round_starts.size(); ++r) {
+    const std::size_t first = result.round_starts[r];
+    const std::size_t end =
+        r + 1 < result.round_starts.size() ? result.round_starts[r + 1] : merit.size();
+    for (std::size_t j = first + 1; j < end; ++j) {
+      INFO("round " << r << " record " << j);
+      CHECK(merit[j] >= merit[j - 1]);
+    }
+  }
+  // The starts overlap (10 m FoVs 6-10 m apart): the plan parts them.
+  REQUIRE(problem.MaxViolation(zero) > 1.0);
+  CHECK(result.value.max_violation <= settings.max_violation);
+  for (const auto& row : result.controls) {
+    for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
+  }
 }

@@ -47,11 +47,6 @@ planners::FlownPlan Fly(const sim::Scenario& scenario, const std::string& planne
 
 TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
-  // K = the world's 200 steps, so the time-optimal trajectory is representable.
-  const planners::FlownPlan vim =
-      Fly(scenario, "vim",
-          {Param("init", "zero"), Param("steps", "200"), Param("max_iterations", "1000")});
-
   // The time-optimal approach: full speed along +x (12 m at 5 m/s = 2.4 s), then hold.
   const planners::PlanningContext context(scenario);
   const sim::FastCoverage& coverage = context.WorldStepCoverage();
@@ -60,17 +55,29 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
     best[k - 1][0] = {std::min(100.0, 88.0 + 0.5 * k), 100.0};
   }
   const double j_best = coverage.Objective(best, {5.0});
-  INFO("vim J " << vim.objective << ", time-optimal J " << j_best);
+  // K = the world's 200 steps, so the time-optimal trajectory is representable: by default
+  // solved on K = 100 first, then refined; and on one level.
+  const std::string coarse_steps = GENERATE(as<std::string>{}, "100", "0");
+  const planners::FlownPlan vim =
+      Fly(scenario, "vim",
+          {Param("init", "zero"), Param("steps", "200"), Param("max_iterations", "1000"),
+           Param("coarse_steps", coarse_steps)});
+  INFO("coarse_steps " << coarse_steps << ": vim J " << vim.objective << ", time-optimal J "
+                       << j_best);
   CHECK(vim.objective >= 0.99 * j_best);
   CHECK(vim.objective <= j_best * (1.0 + 1e-3));  // nothing beats it
   CHECK((vim.positions.back()[0] - Eigen::Vector2d(100.0, 100.0)).norm() < 0.5);
   for (const auto& row : vim.controls) {
     for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
   }
-  // Accepted iterations never lower the merit (one sensor: no separation multipliers).
-  const auto& history = vim.report.objective_history;
-  REQUIRE(history.size() > 2);
-  for (std::size_t i = 1; i < history.size(); ++i) CHECK(history[i] >= history[i - 1]);
+  // Accepted iterations never lower the merit (one sensor: no separation multipliers, so one
+  // round; on two levels the history holds two problems' merits, checked round by round in
+  // test_control_problem).
+  if (coarse_steps == "0") {
+    const auto& history = vim.report.objective_history;
+    REQUIRE(history.size() > 2);
+    for (std::size_t i = 1; i < history.size(); ++i) CHECK(history[i] >= history[i - 1]);
+  }
 }
 
 // Two independent solvers of the same problem (issue 4: within 2%); both start from u = 0.

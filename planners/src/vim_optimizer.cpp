@@ -259,8 +259,11 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   ControlPlan held(steps);
   for (int k = 0; k < steps; ++k) held[k] = coarse_result.controls[k / factor];
   // Same separation rows in both problems: the multipliers carry over as they are.
+  // The refinement's first round costs n K per iteration: a fixed budget gives every size about
+  // the same time, and small networks, whose iterations are cheap, more of them.
   VimSettings refine = settings;
-  refine.max_iterations = settings.refine_iterations;
+  refine.max_iterations = static_cast<int>(
+      std::clamp(settings.refine_budget / (static_cast<double>(n) * steps), 1.0, 1e6));
   VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),
                                  &coarse_result.multipliers);
   // A refinement that ends below the held coarse plan (in J, or in separation) gives it back.

@@ -49,12 +49,12 @@ struct VimSettings {
   // Coarse to fine: when K is a multiple of coarse_steps above it, RunVim first solves the
   // problem with each control held K / coarse_steps intervals (ControlProblem::Coarsened: P_d at
   // the coarse times, separation at every time of K), then refines at K from that plan and its
-  // multipliers, refine_iterations in the first round. One iteration at K = 500 reads five times
-  // the coverage tables of one at K = 100, and the coarse plan is most of the way (paper_fig5:
-  // n = 20, K = 500 in 2.2x less time, J 0.5% lower; n = 9 and 50 higher, docs/vim.md).
-  // 0: a single level.
+  // multipliers, the refinement's first round getting refine_budget / (n K) iterations (100 at
+  // n = 20, K = 500). One iteration at K = 500 reads five times the coverage tables of one at
+  // K = 100, and the coarse plan is most of the way (docs/vim.md, "Coarse to fine").
+  // coarse_steps = 0: a single level.
   int coarse_steps = 100;
-  int refine_iterations = 100;
+  double refine_budget = 1e6;  // sensor-intervals, n K per iteration
 };
 
 struct VimResult {

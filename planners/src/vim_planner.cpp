@@ -74,13 +74,14 @@ PlannerEntry VimPlannerEntry() {
                           "coarse to fine: when K is a multiple of this above it, solve first "
                           "with each control held K / coarse_steps intervals, then refine at K "
                           "(0: a single level)"});
-  entry.params.push_back({"refine_iterations",
-                          ParamType::kInt,
-                          "100",
+  entry.params.push_back({"refine_budget",
+                          ParamType::kDouble,
+                          "1e6",
                           1.0,
-                          1e6,
+                          1e12,
                           {},
-                          "iterations of the first round at K after the coarse solution"});
+                          "coarse to fine: the refinement's first round gets refine_budget / (n K) "
+                          "iterations (the time of one round whatever the size)"});
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;
@@ -94,7 +95,7 @@ PlannerEntry VimPlannerEntry() {
     settings.tolerance_merit = values.Double("tolerance");
     settings.tolerance_control = values.Double("tolerance");
     settings.coarse_steps = values.Int("coarse_steps");
-    settings.refine_iterations = values.Int("refine_iterations");
+    settings.refine_budget = values.Double("refine_budget");
     return std::make_unique<OptimalControlPlanner>(
         "vim", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           VimResult r = RunVim(problem, std::move(initial), settings);

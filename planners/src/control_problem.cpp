@@ -38,13 +38,12 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
     dynamics_.push_back(sensor.dynamics);
   }
   Discretise();
+  BuildRamps();
 }
 
 void ControlProblem::Discretise() {
   discrete_.clear();
   partial_.clear();
-  ramps_.clear();
-  ramp_rows_ = 0;
   for (const sim::VehicleDynamics& dynamics : dynamics_) {
     discrete_.push_back(sim::Discretize(dynamics, dt_));
     std::vector<sim::DiscreteDynamics> partial;
@@ -54,6 +53,9 @@ void ControlProblem::Discretise() {
     partial.push_back(discrete_.back());
     partial_.push_back(std::move(partial));
   }
+}
+
+void ControlProblem::BuildRamps() {
   // Pairs that start too close part at half the rate the dynamics surely allow: the distance a
   // vehicle covers in time t from rest is at least the smallest singular value of the position
   // rows of B_d(t) (any unit direction fits the box).
@@ -94,7 +96,8 @@ ControlProblem ControlProblem::Coarsened(int factor) const {
   coarse.first_step_ = first_step_ / factor;
   coarse.stride_ = stride_ * factor;
   coarse.dt_ = dt_ * factor;
-  coarse.substeps_ = substeps_ * factor;  // the same separation times, so the same rows
+  // The same separation times, so the same rows and the same ramps (copied, not rebuilt).
+  coarse.substeps_ = substeps_ * factor;
   coarse.Discretise();
   return coarse;
 }

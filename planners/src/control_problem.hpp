@@ -129,8 +129,10 @@ class ControlProblem {
   // The coverage field's time index of t_{k+1}: this problem's grid coarsens the field's by
   // stride_.
   int FieldTime(int k) const { return (first_step_ + k + 1) * stride_ - 1; }
-  // discrete_, partial_ and the ramps from dynamics_, dt_, substeps_ and steps_.
+  // discrete_ and partial_ from dynamics_, dt_ and substeps_.
   void Discretise();
+  // ramps_ and ramp_rows_ from the starts, the radii and the separation times.
+  void BuildRamps();
   // The separation-time positions, row-major: fine[m * n + i].
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
   int n_;

@@ -26,7 +26,7 @@ sim::Scenario PaperScenario(int n) {
   return s;
 }
 
-void RunPlanner(benchmark::State& state, const std::string& name) {
+void RunPlanner(benchmark::State& state, const std::string& name, int vim_threads = 1) {
   const int n = static_cast<int>(state.range(0));
   const int steps = static_cast<int>(state.range(1));
   const sim::Scenario base = PaperScenario(n);
@@ -37,6 +37,9 @@ void RunPlanner(benchmark::State& state, const std::string& name) {
   condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
   // Ipopt gets 2 minutes in all; stopped, its J is that of its last iterate.
   if (name == "direct") condition.planner.params.push_back({"max_seconds", "120", {"bench", 0, 0}});
+  if (vim_threads > 1) {
+    condition.planner.params.push_back({"threads", std::to_string(vim_threads), {"bench", 0, 0}});
+  }
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlannerEntry& entry = *registry.Find(name);
   for (auto _ : state) {
@@ -54,6 +57,10 @@ void RunPlanner(benchmark::State& state, const std::string& name) {
 void BM_Vim(benchmark::State& state) {
   RunPlanner(state, "vim");
 }
+// The restart beside the first run (VimSettings::threads): the same plans as BM_Vim.
+void BM_VimTwoThreads(benchmark::State& state) {
+  RunPlanner(state, "vim", 2);
+}
 void BM_Direct(benchmark::State& state) {
   RunPlanner(state, "direct");
 }
@@ -68,8 +75,15 @@ void Table(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Vim)->Apply(Table)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_Direct)->Apply(Table)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
-// Scale: VIM alone.
+// Scale: VIM alone, on one thread and on two.
 BENCHMARK(BM_Vim)
+    ->Args({200, 100})
+    ->Args({1000, 100})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_VimTwoThreads)
+    ->Args({50, 100})
     ->Args({200, 100})
     ->Args({1000, 100})
     ->Iterations(1)

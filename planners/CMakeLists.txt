@@ -30,6 +30,6 @@ target_include_directories(trackcover_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-target_link_libraries(trackcover_planners PUBLIC trackcover::sim PRIVATE PkgConfig::IPOPT
+target_link_libraries(trackcover_planners PUBLIC trackcover::sim PRIVATE PkgConfig::IPOPT Threads::Threads
                                                                          trackcover_warnings)
 add_library(trackcover::planners ALIAS trackcover_planners)

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <optional>
+#include <stop_token>
+#include <thread>
 #include <tuple>
 
 #include "box_quasi_newton.hpp"
@@ -50,6 +54,14 @@ ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int
   return target;
 }
 
+// Thrown inside a run whose result is no longer wanted (RunVimOneLevel's speculative restart);
+// caught in this file, by the thread that runs it.
+struct RunStopped {};
+
+void ThrowIfStopped(const std::stop_token& stop) {
+  if (stop.stop_requested()) throw RunStopped{};
+}
+
 void Record(VimResult& result, const ProblemValue& value, double control_change = 0.0) {
   result.merit_history.push_back(value.merit);
   result.coverage_history.push_back(value.coverage);
@@ -59,7 +71,8 @@ void Record(VimResult& result, const ProblemValue& value, double control_change 
 
 // One round at fixed multipliers: the relaxed eq. 23 iteration. Returns whether it converged.
 bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
-                      const VimSettings& settings, ControlPlan& u, VimResult& result) {
+                      const VimSettings& settings, ControlPlan& u, VimResult& result,
+                      const std::stop_token& stop) {
   const int steps = problem.NumSteps();
   ControlPlan grad, costate_b;
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
@@ -82,6 +95,7 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
     ProblemValue candidate_value;
     bool accepted = false;
     for (; beta >= 1e-7; beta *= 0.5) {
+      ThrowIfStopped(stop);
       for (int k = 0; k < steps; ++k) {
         for (std::size_t i = 0; i < u[k].size(); ++i) {
           candidate[k][i] = u[k][i] + beta * direction[k][i];
@@ -110,10 +124,12 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
 
 // One round at fixed multipliers: projected L-BFGS on -Phi with the costate gradient.
 bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
-                      const VimSettings& settings, ControlPlan& u, VimResult& result) {
+                      const VimSettings& settings, ControlPlan& u, VimResult& result,
+                      const std::stop_token& stop) {
   ControlPlan grad;
   ProblemValue last;  // of the latest evaluation: the accepted point when on_iteration runs
   const BoxObjective negative_merit = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    ThrowIfStopped(stop);
     Unflatten(x, u);
     last = problem.Evaluate(u, multipliers, g ? &grad : nullptr);
     if (g) *g = -Flatten(grad);
@@ -131,11 +147,11 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
   return solved.converged;
 }
 
-}  // namespace
-
-VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
-                     const VimSettings& settings, double give_up_below,
-                     const SeparationMultipliers* start_multipliers) {
+// RunVimOnce, stopped (by RunStopped) between evaluations once `stop` is requested.
+VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
+                          const VimSettings& settings, double give_up_below,
+                          const SeparationMultipliers* start_multipliers,
+                          const std::stop_token& stop) {
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
@@ -154,8 +170,8 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
     VimSettings rs = settings;
     if (round > 0) rs.max_iterations = settings.round_iterations;
     const bool round_converged = settings.update == VimUpdate::kHamiltonian
-                                     ? HamiltonianRound(problem, multipliers, rs, u, result)
-                                     : QuasiNewtonRound(problem, multipliers, rs, u, result);
+                                     ? HamiltonianRound(problem, multipliers, rs, u, result, stop)
+                                     : QuasiNewtonRound(problem, multipliers, rs, u, result, stop);
     value = problem.Evaluate(u, multipliers);
     if (round == 0) result.first_round_coverage = value.coverage;
     result.converged = round_converged && value.max_violation <= settings.max_violation;
@@ -174,6 +190,43 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
   result.value = value;
   result.multipliers = std::move(multipliers);
   return result;
+}
+
+// A run on a thread of its own, from the start, for a result that may not be wanted: dropping
+// the object stops the run at its next evaluation and joins the thread.
+class BackgroundRun {
+ public:
+  BackgroundRun(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings)
+      : problem_(problem),
+        thread_([this, initial = std::move(initial), settings](const std::stop_token& stop) {
+          try {
+            result_ = RunVimStoppable(problem_, initial, settings,
+                                      -std::numeric_limits<double>::infinity(), nullptr, stop);
+          } catch (const RunStopped&) {
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+  VimResult Get() {
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+    return std::move(*result_);
+  }
+
+ private:
+  ControlProblem problem_;  // a copy with its own Evaluate buffers; the fields are shared
+  std::optional<VimResult> result_;
+  std::exception_ptr error_;
+  std::jthread thread_;  // last: it starts after, and is stopped and joined before, the rest
+};
+
+}  // namespace
+
+VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
+                     const VimSettings& settings, double give_up_below,
+                     const SeparationMultipliers* start_multipliers) {
+  return RunVimStoppable(problem, std::move(initial), settings, give_up_below, start_multipliers,
+                         std::stop_token{});
 }
 
 bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
@@ -196,6 +249,7 @@ VimResult Joined(const VimResult& before, const VimResult& after, const VimResul
   joined.iterations = before.iterations + after.iterations;
   joined.rounds = before.rounds + after.rounds;
   joined.evaluations = before.evaluations + after.evaluations;
+  joined.restarted = before.restarted || after.restarted;
   const auto join = [](std::vector<double> first, const std::vector<double>& second) {
     first.insert(first.end(), second.begin(), second.end());
     return first;
@@ -215,6 +269,13 @@ VimResult Joined(const VimResult& before, const VimResult& after, const VimResul
 VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
                          const VimSettings& settings) {
   const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
+  VimSettings apart = settings;
+  apart.initial_rho = settings.restart_rho;
+  // On two threads the restart runs beside the first run from the outset, and is dropped when
+  // that run does not call for it: the same plan as on one thread, in the longer run's time.
+  std::optional<BackgroundRun> speculative;
+  if (settings.restart_rho > 0.0 && settings.threads > 1)
+    speculative.emplace(problem, initial, apart);
   VimResult result = RunVimOnce(
       problem, initial, settings,
       settings.restart_rho > 0.0 ? start.coverage : -std::numeric_limits<double>::infinity());
@@ -228,12 +289,13 @@ VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
   // Coverage first stacked the sensors where parting them costs more than it won (many sensors
   // for the belief's mass), or parting them threw them off the mass: start again with the
   // sensors kept apart from the first iteration.
-  VimSettings apart = settings;
-  apart.initial_rho = settings.restart_rho;
-  const VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
+  const VimResult restarted =
+      speculative ? speculative->Get() : RunVimOnce(problem, std::move(initial), apart);
   const bool take_restart =
       RanksAbove(restarted.value, result.value, start, settings.max_violation);
-  return Joined(result, restarted, take_restart ? restarted : result);
+  VimResult joined = Joined(result, restarted, take_restart ? restarted : result);
+  joined.restarted = true;
+  return joined;
 }
 
 }  // namespace

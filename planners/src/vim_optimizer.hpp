@@ -55,6 +55,11 @@ struct VimSettings {
   // coarse_steps = 0: a single level.
   int coarse_steps = 100;
   double refine_budget = 1e6;  // sensor-intervals, n K per iteration
+  // 2: the restart (restart_rho) runs on a second thread beside the first run instead of after
+  // it, and is stopped if that run does not call for it. The plan is the same bit for bit; the
+  // time is the longer run's instead of their sum when both run (n >= 50 on paper_fig5), and the
+  // second core's work is lost when the first run suffices. More than 2 changes nothing.
+  int threads = 1;
 };
 
 struct VimResult {
@@ -62,8 +67,9 @@ struct VimResult {
   ProblemValue value;
   int iterations = 0;
   int rounds = 0;
-  int evaluations = 0;  // of Phi and its gradient
-  int levels = 1;       // 2: coarse to fine
+  int evaluations = 0;     // of Phi and its gradient
+  int levels = 1;          // 2: coarse to fine
+  bool restarted = false;  // the restart at restart_rho ran (on some level), kept or not
   bool converged = false;
   double first_round_coverage = 0.0;  // J on the planner grid after the first round
   // Per accepted iteration (the first entry is the start, and each multiplier update adds one):

@@ -82,6 +82,16 @@ PlannerEntry VimPlannerEntry() {
                           {},
                           "coarse to fine: the refinement's first round gets refine_budget / (n K) "
                           "iterations (the time of one round whatever the size)"});
+  entry.params.push_back(
+      {"threads",
+       ParamType::kInt,
+       "1",
+       1.0,
+       2.0,
+       {},
+       "2: the restart runs on a second thread beside the first run instead of "
+       "after it (the same plan; leave 1 where plans already run in parallel, as "
+       "in montecarlo)"});
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;
@@ -96,6 +106,7 @@ PlannerEntry VimPlannerEntry() {
     settings.tolerance_control = values.Double("tolerance");
     settings.coarse_steps = values.Int("coarse_steps");
     settings.refine_budget = values.Double("refine_budget");
+    settings.threads = values.Int("threads");
     return std::make_unique<OptimalControlPlanner>(
         "vim", context, values, [settings](const ControlProblem& problem, ControlPlan initial) {
           VimResult r = RunVim(problem, std::move(initial), settings);

@@ -356,3 +356,40 @@ TEST_CASE("coarse-to-fine vim never lowers the merit within a round, on either l
     for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
   }
 }
+
+TEST_CASE("vim plans the same bits on one thread and on two", "[vim]") {
+  // One sensor 12 m from a still target's mean: the first run suffices. Four around it stack
+  // on the mean first and need the restart (VimSettings::restart_loss). With two threads the
+  // restart runs from the outset, and is stopped in the first case.
+  const bool needs_restart = GENERATE(false, true);
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 10.0);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(88, 100), Eigen::Vector2d(112, 100),
+                                   Eigen::Vector2d(100, 88), Eigen::Vector2d(100, 112)}) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
+    sensor.initial_position = p;
+    scenario.sensors.push_back(sensor);
+    if (!needs_restart) break;
+  }
+  const int steps = scenario.NumSteps();
+  const planners::PlanningContext context(scenario);
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                         steps, 1e-4, 1);
+  const planners::ControlPlan zero(
+      steps, std::vector<Eigen::Vector2d>(scenario.NumSensors(), Eigen::Vector2d::Zero()));
+  planners::VimSettings settings;
+  settings.coarse_steps = steps / 2;  // both levels
+  const planners::VimResult one = planners::RunVim(problem, zero, settings);
+  settings.threads = 2;
+  const planners::VimResult two = planners::RunVim(problem, zero, settings);
+  REQUIRE(one.levels == 2);
+  CHECK(one.restarted == needs_restart);
+  CHECK(two.restarted == needs_restart);
+  CHECK(two.controls == one.controls);
+  CHECK(two.merit_history == one.merit_history);
+  CHECK(two.violation_history == one.violation_history);
+  CHECK(two.iterations == one.iterations);
+  CHECK(two.evaluations == one.evaluations);
+  CHECK(two.value.merit == one.value.merit);
+}

@@ -198,15 +198,16 @@ class BackgroundRun {
  public:
   BackgroundRun(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings)
       : problem_(problem),
-        thread_([this, initial = std::move(initial), settings](const std::stop_token& stop) {
-          try {
-            result_ = RunVimStoppable(problem_, initial, settings,
-                                      -std::numeric_limits<double>::infinity(), nullptr, stop);
-          } catch (const RunStopped&) {
-          } catch (...) {
-            error_ = std::current_exception();
-          }
-        }) {}
+        thread_(
+            [this, initial = std::move(initial), settings](const std::stop_token& stop) mutable {
+              try {
+                result_ = RunVimStoppable(problem_, std::move(initial), settings,
+                                          -std::numeric_limits<double>::infinity(), nullptr, stop);
+              } catch (const RunStopped&) {
+              } catch (...) {
+                error_ = std::current_exception();
+              }
+            }) {}
   VimResult Get() {
     thread_.join();
     if (error_) std::rethrow_exception(error_);

@@ -58,6 +58,7 @@ endif()
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(planners)
+add_subdirectory(eval)
 add_subdirectory(tools)
 
 if(TRACKCOVER_BUILD_TESTS)

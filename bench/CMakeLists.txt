@@ -16,7 +16,7 @@ target_link_libraries(bench_coverage PRIVATE trackcover::sim benchmark::benchmar
 target_compile_definitions(bench_coverage PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # VIM against the direct method, n x K table (README, "VIM and the direct method").
 add_executable(bench_planners bench_planners.cpp)
-target_link_libraries(bench_planners PRIVATE trackcover::planners trackcover::sim
+target_link_libraries(bench_planners PRIVATE trackcover::planners trackcover::eval trackcover::sim
                                              benchmark::benchmark trackcover_warnings)
 target_compile_definitions(bench_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -28,3 +28,17 @@ target_include_directories(bench_control_problem PRIVATE ${PROJECT_SOURCE_DIR}/p
 target_compile_definitions(bench_control_problem PRIVATE
                            TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+
+# Not a timing benchmark: prints the tables of docs/baselines.md on paper_fig5 through
+# planners::FlyPlan (formerly the hidden test cases "[.baselines]" and "[.tuning]", which
+# asserted nothing). The baseline table (seed 1 and the mean (SD) over seeds 1-20):
+#   build/bin/bench_baseline_table
+# the potential field's gain search (about half an hour on 2 cores):
+#   build/bin/bench_baseline_table --tuning
+# Loads the scenario through the tests' fixture (tests/support/paper_fig5.hpp).
+add_executable(bench_baseline_table bench_baseline_table.cpp)
+target_link_libraries(bench_baseline_table PRIVATE trackcover::planners trackcover::sim
+                                                   trackcover_warnings)
+target_include_directories(bench_baseline_table PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_baseline_table PRIVATE
+                           TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "control_problem.hpp"
+#include "optimal_control/control_problem.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/sim/scenario.hpp"
 #include "trackcover/sim/scenario_loader.hpp"

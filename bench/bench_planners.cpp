@@ -7,8 +7,8 @@
 
 #include <string>
 
+#include "trackcover/eval/montecarlo.hpp"
 #include "trackcover/planners/evaluation.hpp"
-#include "trackcover/planners/montecarlo.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
@@ -33,7 +33,7 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
   const planners::PlanningContext context(base);
   context.UniformTimeCoverage(steps);  // precomputation outside the timing
   context.WorldStepCoverage();
-  sim::Scenario condition = planners::ConditionScenario(base, name, 1);
+  sim::Scenario condition = eval::ConditionScenario(base, name, 1);
   condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
   // Ipopt gets 2 minutes in all; stopped, its J is that of its last iterate.
   if (name == "direct") condition.planner.params.push_back({"max_seconds", "120", {"bench", 0, 0}});

@@ -2,29 +2,26 @@
 add_library(trackcover_planners
   src/context.cpp
   src/evaluation.cpp
-  src/montecarlo.cpp
-  src/montecarlo_tracks.cpp
-  src/montecarlo_summary.cpp
-  src/montecarlo_journal.cpp
   src/params.cpp
   src/registry.cpp
-  src/assignment.cpp
-  src/site_tracking.cpp
-  src/site_planner.cpp
-  src/grid_planner.cpp
-  src/random_planner.cpp
-  src/potential_planner.cpp
-  src/arrival_table.cpp
-  src/greedy_placement.cpp
-  src/greedy_planner.cpp
-  src/control_problem.cpp
-  src/plan_tracker.cpp
-  src/optimal_control_planner.cpp
-  src/box_quasi_newton.cpp
-  src/vim_optimizer.cpp
-  src/vim_planner.cpp
-  src/direct_nlp.cpp
-  src/direct_planner.cpp
+  src/builtin_planners.cpp
+  src/sites/assignment.cpp
+  src/sites/site_tracking.cpp
+  src/sites/site_planner.cpp
+  src/sites/grid_planner.cpp
+  src/sites/random_planner.cpp
+  src/potential/potential_planner.cpp
+  src/greedy/arrival_table.cpp
+  src/greedy/greedy_placement.cpp
+  src/greedy/greedy_planner.cpp
+  src/optimal_control/control_problem.cpp
+  src/optimal_control/plan_tracker.cpp
+  src/optimal_control/optimal_control_planner.cpp
+  src/optimal_control/box_quasi_newton.cpp
+  src/optimal_control/vim_optimizer.cpp
+  src/optimal_control/vim_planner.cpp
+  src/optimal_control/direct_nlp.cpp
+  src/optimal_control/direct_planner.cpp
 )
 target_include_directories(trackcover_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,6 +1,6 @@
 # Wei & Ferrari (IEEE TAC 2015), Section V, Fig. 4: n = 9 sensors with
 # r = 6 m tracking the Table I target over (0, 50] s. Values the paper does not give are
-# chosen here once, on purpose; each carries its reason (see /work/shared/paper/READING-NOTES.md).
+# chosen here once, on purpose; each carries its reason (see docs/paper-decisions.md).
 name: paper_fig4
 description: >-
   Section V, Fig. 4: n = 9 omnidirectional sensors, r = 6 m, Table I target model,

@@ -1,6 +1,6 @@
 # Wei & Ferrari (IEEE TAC 2015), Section V, Fig. 5 (also Figs. 6-8): n = 20 sensors with
 # r = 5 m tracking the Table I target over (0, 50] s. Values the paper does not give are
-# chosen here once, on purpose; each carries its reason (see /work/shared/paper/READING-NOTES.md).
+# chosen here once, on purpose; each carries its reason (see docs/paper-decisions.md).
 name: paper_fig5
 description: >-
   Section V, Fig. 5: n = 20 omnidirectional sensors, r = 5 m, Table I target model,

@@ -12,20 +12,21 @@ add_library(trackcover_sim
   src/mission.cpp
   src/mission_io.cpp
   src/output_files.cpp
+  src/output_folders.cpp
   src/resources.cpp
   # track coverage (issue 3): beliefs, exact and fast P_d
-  src/belief.cpp
-  src/belief_build.cpp
-  src/coverage_cone.cpp
-  src/coverage_exact.cpp
-  src/coverage_fast.cpp
-  src/coverage_field.cpp
-  src/coverage_kernel.cpp
-  src/coverage_marginal.cpp
-  src/coverage_model.cpp
-  src/coverage_quadrature.cpp
-  src/coverage_spline.cpp
-  src/coverage_stencil.cpp
+  src/coverage/belief.cpp
+  src/coverage/belief_build.cpp
+  src/coverage/cone.cpp
+  src/coverage/exact.cpp
+  src/coverage/fast.cpp
+  src/coverage/field.cpp
+  src/coverage/kernel.cpp
+  src/coverage/marginal.cpp
+  src/coverage/model.cpp
+  src/coverage/quadrature.cpp
+  src/coverage/spline.cpp
+  src/coverage/stencil.cpp
 )
 target_include_directories(trackcover_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

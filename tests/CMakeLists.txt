@@ -16,19 +16,31 @@ target_link_libraries(test_sim PRIVATE trackcover::sim Catch2::Catch2WithMain tr
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_sim PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_sim)
+# The full-disk case needs /dev/full: hidden from discovery ("[.dev_full]") and run here, so
+# that where /dev/full is missing ctest reports it Skipped (the case then warns "skipped:
+# /dev/full is missing") instead of Passed. TRACKCOVER_DEV_FULL=/nonexistent shows the skip;
+# --warn NoTests fails the entry if the case is renamed.
+add_test(NAME sim.output_files.dev_full
+         COMMAND test_sim --warn NoTests
+                 "output files: a full disk gives an error naming the file and leaves no temporary")
+set_tests_properties(sim.output_files.dev_full PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "skipped: ")
 
 add_executable(test_planners
   planners/test_registry.cpp
   planners/test_site_planners.cpp
   planners/test_potential.cpp
   planners/test_greedy.cpp
-  planners/test_baseline_table.cpp
   planners/test_vim.cpp
   planners/test_control_problem.cpp
+  planners/test_vim_optimizer.cpp
 )
-target_link_libraries(test_planners PRIVATE trackcover::planners Catch2::Catch2WithMain
+target_link_libraries(test_planners PRIVATE trackcover::planners trackcover::eval Catch2::Catch2WithMain
                                             trackcover_warnings)
-# White-box: the optimal-control core (planners/src/control_problem.hpp, box_quasi_newton.hpp).
+# White-box: the planner families' private headers (planners/src/greedy/, sites/, potential/,
+# optimal_control/: control_problem.hpp in test_control_problem.cpp, box_quasi_newton.hpp and
+# vim_optimizer.hpp in test_vim_optimizer.cpp). The tables of docs/baselines.md, which assert
+# nothing, are printed by bench/bench_baseline_table.cpp.
 target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${PROJECT_SOURCE_DIR}/planners/src)
 target_compile_definitions(test_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -66,7 +78,7 @@ add_executable(test_coverage
 )
 target_link_libraries(test_coverage PRIVATE trackcover::sim Catch2::Catch2WithMain
                                             trackcover_warnings)
-# White-box: the cone integral (sim/src/coverage_cone.hpp) is tested directly.
+# White-box: the cone integral (sim/src/coverage/cone.hpp) is tested directly.
 target_include_directories(test_coverage PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${PROJECT_SOURCE_DIR}/sim/src)
 target_compile_definitions(test_coverage PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -81,7 +93,7 @@ if(TRACKCOVER_LIBGL)
   add_test(NAME render.blank_frame_guard COMMAND render_blank_frame_guard)
 endif()
 
-# Monte-Carlo evaluation (planners/montecarlo*.hpp): metrics against the coverage library,
+# Monte-Carlo evaluation (eval/): metrics against the coverage library,
 # shared motion against the world with targets, the journal.
 add_executable(test_montecarlo
   montecarlo/test_metrics.cpp
@@ -89,8 +101,14 @@ add_executable(test_montecarlo
   montecarlo/test_journal.cpp
   montecarlo/test_summary.cpp
 )
-target_link_libraries(test_montecarlo PRIVATE trackcover::planners Catch2::Catch2WithMain
+target_link_libraries(test_montecarlo PRIVATE trackcover::eval Catch2::Catch2WithMain
                                               trackcover_warnings)
 target_include_directories(test_montecarlo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_montecarlo PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_montecarlo)
+
+# Layering: no library includes one above it (sim < planners < eval < tools, render on sim
+# only) and no two folders include each other (tests/layout/check_includes.py).
+add_test(NAME layout.includes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py
+                 ${PROJECT_SOURCE_DIR})

@@ -15,10 +15,6 @@ add_executable(trackcover
   cmd_validate.cpp
   cmd_run.cpp
   cmd_montecarlo.cpp
-  montecarlo_pool.cpp
-  montecarlo_mpi.cpp
-  montecarlo_outputs.cpp
-  montecarlo_plots.cpp
   cmd_plan.cpp
   render_cli.cpp
   staged_directory.cpp
@@ -27,14 +23,6 @@ add_executable(trackcover
   cmd_coverage.cpp
 )
 target_link_libraries(trackcover PRIVATE trackcover_command_line trackcover::sim
-                                         trackcover::planners trackcover::render
+                                         trackcover::planners trackcover::eval
+                                         trackcover::render
                                          trackcover_warnings)
-
-# Monte-Carlo across processes (tools/montecarlo_mpi.hpp): built when Open MPI is present; the
-# executable still runs without mpirun (it joins MPI only when a launcher started it).
-find_package(MPI COMPONENTS CXX QUIET)
-if(MPI_CXX_FOUND)
-  target_compile_definitions(trackcover PRIVATE TRACKCOVER_HAVE_MPI=1)
-  target_link_libraries(trackcover PRIVATE MPI::MPI_CXX)
-endif()
-set(TRACKCOVER_HAVE_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)

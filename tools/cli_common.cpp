@@ -1,7 +1,5 @@
 #include "cli_common.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 
 #include "trackcover/sim/resources.hpp"
@@ -38,61 +36,26 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& path,
   return scenario;
 }
 
-void CheckWritableParent(const std::filesystem::path& path, const std::string& option) {
-  namespace fs = std::filesystem;
-  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
-                     " does not exist");
+std::filesystem::path DefaultOutputFolder(OutputKind kind, const sim::Scenario& scenario) {
+  const std::string run =
+      scenario.name + "_" + scenario.planner.name + "_seed" + std::to_string(scenario.seed);
+  const std::filesystem::path base("out");
+  switch (kind) {
+    case OutputKind::kRun:
+      return base / run;
+    case OutputKind::kPlan:
+      return base / ("plan_" + run);
+    case OutputKind::kFigure:
+      return base / (run + "_figures");
+    case OutputKind::kMonteCarlo:
+      return base / (scenario.name + "_montecarlo");
   }
-  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(option + " " + path.string() + ": directory " + parent.string() +
-                     " is not writable");
-  }
+  throw std::logic_error("unknown output kind");
 }
 
-void CheckCreatableDirectory(const std::filesystem::path& dir, const std::string& option) {
-  namespace fs = std::filesystem;
-  // Directories are made with their parents: the nearest existing ancestor must be a writable
-  // directory.
-  fs::path existing = fs::absolute(dir);
-  std::error_code ec;
-  while (!fs::exists(existing, ec) && existing.has_parent_path() &&
-         existing != existing.parent_path()) {
-    existing = existing.parent_path();
-  }
-  if (!fs::is_directory(existing, ec)) {
-    throw UsageError(option + " " + dir.string() + ": " + existing.string() +
-                     " is not a directory");
-  }
-  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(option + " " + dir.string() + ": " + existing.string() + " is not writable");
-  }
-}
-
-void CheckOutputDirectory(const std::filesystem::path& dir, bool force, const std::string& option) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) {
-    CheckCreatableDirectory(dir, option);
-    return;
-  }
-  if (!fs::is_directory(dir, ec))
-    throw UsageError(option + " " + dir.string() + " is not a directory");
-  if (!fs::is_empty(dir, ec) && !force) {
-    throw UsageError(option + " directory " + dir.string() +
-                     " already holds files (another run's?); choose a new one or pass --force");
-  }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(option + " directory " + dir.string() + " is not writable");
-  }
-}
-
-void PrepareOutputDirectory(const std::filesystem::path& dir, bool force,
-                            const std::string& option) {
-  CheckOutputDirectory(dir, force, option);
-  std::filesystem::create_directories(dir);
+std::filesystem::path OutputFolder(const std::string& given, OutputKind kind,
+                                   const sim::Scenario& scenario) {
+  return given.empty() ? DefaultOutputFolder(kind, scenario) : std::filesystem::path(given);
 }
 
 void CheckMissionTargets(const sim::Scenario& scenario, double targets, const std::string& option) {

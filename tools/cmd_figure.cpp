@@ -27,11 +27,7 @@ void RunCommand(const FigureOptions& options) {
                      std::to_string(scenario.NumSensors()) + " sensors (0.." +
                      std::to_string(scenario.NumSensors() - 1) + ")");
   }
-  const std::filesystem::path out =
-      options.out.empty()
-          ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name + "_seed" +
-                                            std::to_string(scenario.seed) + "_figures")
-          : std::filesystem::path(options.out);
+  const std::filesystem::path out = OutputFolder(options.out, OutputKind::kFigure, scenario);
   CheckOutputDirectory(out, options.force, "--out");
   try {
     render::CheckFontAvailable();

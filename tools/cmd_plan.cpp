@@ -29,11 +29,7 @@ void RunCommand(const PlanOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   registry.Validate(scenario);
-  const std::filesystem::path out =
-      options.out.empty()
-          ? std::filesystem::path("out") / ("plan_" + scenario.name + "_" + scenario.planner.name +
-                                            "_seed" + std::to_string(scenario.seed))
-          : std::filesystem::path(options.out);
+  const std::filesystem::path out = OutputFolder(options.out, OutputKind::kPlan, scenario);
   CheckOutputDirectory(out, options.force, "--out");
 
   const auto start = std::chrono::steady_clock::now();

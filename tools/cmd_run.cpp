@@ -20,11 +20,7 @@ void RunCommand(const RunOptions& options) {
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlanningContext context(scenario);
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
-  const std::filesystem::path out =
-      options.out.empty()
-          ? std::filesystem::path("out") / (scenario.name + "_" + scenario.planner.name + "_seed" +
-                                            std::to_string(scenario.seed))
-          : std::filesystem::path(options.out);
+  const std::filesystem::path out = OutputFolder(options.out, OutputKind::kRun, scenario);
   // Refuse a non-empty directory before the mission, but create it only once there is a
   // complete record to write: a rejected or failed run leaves nothing behind.
   CheckOutputDirectory(out, options.force, "--out");

@@ -33,8 +33,12 @@ FrameSize ParseFrameSize(const std::string& text, bool even) {
       !parse(std::string_view(text).substr(x + 1), size.height)) {
     throw UsageError("--size expects WIDTHxHEIGHT (e.g. 1280x720), got '" + text + "'");
   }
-  if (size.width < 16 || size.height < 16 || size.width > 8192 || size.height > 8192) {
-    throw UsageError("--size " + text + ": width and height must be within 16..8192");
+  namespace limits = sim::limits;
+  if (size.width < limits::kMinFrameSide || size.height < limits::kMinFrameSide ||
+      size.width > limits::kMaxFrameSide || size.height > limits::kMaxFrameSide) {
+    throw UsageError("--size " + text + ": width and height must be within " +
+                     std::to_string(limits::kMinFrameSide) + ".." +
+                     std::to_string(limits::kMaxFrameSide));
   }
   if (even && (size.width % 2 != 0 || size.height % 2 != 0)) {
     throw UsageError("--size " + text +
@@ -43,20 +47,11 @@ FrameSize ParseFrameSize(const std::string& text, bool even) {
   return size;
 }
 
-namespace {
-
-// Rendering work: frames x pixels. One 1280x720 frame takes ~5.8 ms to draw and encode here
-// (docs/render.md), so 10^12 pixels (~1.1e6 such frames) is about 1.7 h.
-constexpr double kMaxRenderPixels = 1e12;
-// PNG frames written by --frames: ~0.1-0.3 MB each at 1280x720, so 10^5 is tens of GB.
-constexpr double kMaxPngFrames = 1e5;
-
-}  // namespace
-
 void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario) {
   if (!request.Wanted()) return;
-  if (!(request.fps > 0) || !std::isfinite(request.fps) || request.fps > 1000) {
-    throw UsageError("--fps must be within (0, 1000], got " + std::to_string(request.fps));
+  if (!(request.fps > 0) || !std::isfinite(request.fps) || request.fps > sim::limits::kMaxFps) {
+    throw UsageError("--fps must be within (0, " + std::to_string(sim::limits::kMaxFps) +
+                     "], got " + std::to_string(request.fps));
   }
   const FrameSize size = ParseFrameSize(request.size, !request.video.empty());
   // The frame count FrameSteps gives, computed without building the list.
@@ -67,17 +62,17 @@ void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenari
                      horizon + " s horizon: raise --fps to at least " +
                      sim::FormatNumber(1.0 / (scenario.tf - scenario.t0)));
   }
-  if (frames * size.width * size.height > kMaxRenderPixels) {
+  if (frames * size.width * size.height > sim::limits::kMaxRenderPixels) {
     throw UsageError("--fps " + sim::FormatNumber(request.fps) + " and --size " + request.size +
                      " give " + sim::DescribeCount(frames) + " frames over the " + horizon +
                      " s horizon, " + sim::DescribeCount(frames * size.width * size.height) +
                      " pixels to draw, more than the limit of " +
-                     sim::DescribeCount(kMaxRenderPixels) + ": lower --fps or --size");
+                     sim::DescribeCount(sim::limits::kMaxRenderPixels) + ": lower --fps or --size");
   }
-  if (!request.frames.empty() && frames > kMaxPngFrames) {
+  if (!request.frames.empty() && frames > sim::limits::kMaxPngFrames) {
     throw UsageError("--frames: --fps " + sim::FormatNumber(request.fps) + " gives " +
                      sim::DescribeCount(frames) + " PNG files, more than the limit of " +
-                     sim::DescribeCount(kMaxPngFrames) + ": lower --fps");
+                     sim::DescribeCount(sim::limits::kMaxPngFrames) + ": lower --fps");
   }
   if (!request.video.empty()) {
     const fs::path video(request.video);

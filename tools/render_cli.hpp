@@ -19,14 +19,14 @@ struct FrameSize {
   int height = 720;
 };
 
-// "WxH" with 16 <= W, H <= 8192; `even` adds libx264's need for even sizes.
+// "WxH" with 16 <= W, H <= 8192 (sim::limits); `even` adds libx264's need for even sizes.
 FrameSize ParseFrameSize(const std::string& text, bool even);
 
 // The pdf of the target's position at time t, or nothing to draw no heat map.
 using DensitySource = std::function<std::optional<render::DensityGrid>(double)>;
 
-// Throws UsageError for bad values, too many frames for the scenario's horizon (the limits
-// below), an unwritable destination, an existing output (without force), a missing ffmpeg
+// Throws UsageError for bad values, too many frames for the scenario's horizon (sim::limits,
+// resources.hpp), an unwritable destination, an existing output (without force), a missing ffmpeg
 // (naming its package) or a missing font. Touches nothing.
 void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario);
 

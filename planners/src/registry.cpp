@@ -2,13 +2,6 @@
 
 #include <stdexcept>
 
-#include "direct_planner.hpp"
-#include "greedy_planner.hpp"
-#include "grid_planner.hpp"
-#include "potential_planner.hpp"
-#include "random_planner.hpp"
-#include "vim_planner.hpp"
-
 namespace trackcover::planners {
 
 void PlannerRegistry::Add(PlannerEntry entry) {
@@ -48,17 +41,6 @@ ParamValues PlannerRegistry::Validate(const sim::Scenario& scenario) const {
 std::unique_ptr<sim::Planner> PlannerRegistry::Create(const PlanningContext& context) const {
   const ParamValues values = Validate(context.scenario());
   return Find(context.scenario().planner.name)->make(context, values);
-}
-
-PlannerRegistry BuiltinPlanners() {
-  PlannerRegistry registry;
-  registry.Add(GridPlannerEntry());
-  registry.Add(RandomPlannerEntry());
-  registry.Add(PotentialPlannerEntry());
-  registry.Add(GreedyPlannerEntry());
-  registry.Add(VimPlannerEntry());
-  registry.Add(DirectPlannerEntry());
-  return registry;
 }
 
 }  // namespace trackcover::planners

@@ -10,9 +10,9 @@
 #include <numbers>
 #include <thread>
 
-#include "belief_build.hpp"
-#include "coverage_impl.hpp"
-#include "coverage_kernel.hpp"
+#include "coverage/belief_build.hpp"
+#include "coverage/impl.hpp"
+#include "coverage/kernel.hpp"
 #include "trackcover/sim/coverage.hpp"
 
 namespace trackcover::sim {

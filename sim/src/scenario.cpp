@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "trackcover/sim/random.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::sim {
 namespace {
@@ -22,10 +23,6 @@ std::string FormatScenarioError(const SourceLocation& where, const std::string& 
   if (!key_path.empty()) out.append(key_path).append(": ");
   return out.append(message);
 }
-
-// Rejection sampling gives up after this many draws per vehicle: the region is then so full
-// that a uniform placement is no longer what the user asked for.
-constexpr int kMaxPlacementAttempts = 10000;
 
 bool Overlaps(const Eigen::Vector2d& p, double radius, const std::vector<Eigen::Vector2d>& others,
               const std::vector<double>& other_radii) {
@@ -77,7 +74,7 @@ std::vector<Eigen::Vector2d> InitialPositions(const Scenario& scenario, std::uin
     const double width = region.Width() - 2.0 * h;
     const double height = region.Height() - 2.0 * h;
     bool done = false;
-    for (int attempt = 0; attempt < kMaxPlacementAttempts && width > 0.0 && height > 0.0;
+    for (int attempt = 0; attempt < limits::kMaxPlacementAttempts && width > 0.0 && height > 0.0;
          ++attempt) {
       // x before y in every attempt: the draw order is part of reproducibility.
       const double x = region.x_min + h + width * UniformOpen01(rng);
@@ -95,7 +92,7 @@ std::vector<Eigen::Vector2d> InitialPositions(const Scenario& scenario, std::uin
       throw ScenarioError(SourceLocation{scenario.source_file, 0, 0}, "sensors",
                           "could not place vehicle " + std::to_string(i) + " of " +
                               std::to_string(n) + " without hull overlap after " +
-                              std::to_string(kMaxPlacementAttempts) +
+                              std::to_string(limits::kMaxPlacementAttempts) +
                               " attempts: the region is too crowded for that many hulls");
     }
   }

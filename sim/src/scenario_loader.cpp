@@ -20,8 +20,6 @@ namespace {
 constexpr double kTimeTolerance = 1e-9;       // absolute, on interval boundaries
 constexpr double kStepTolerance = 1e-9;       // relative, on (tf - t0) / time_step
 constexpr double kSymmetryTolerance = 1e-12;  // relative, on the covariance
-// Keeps K an int; the memory and work limits (resources.hpp) refuse far fewer in practice.
-constexpr double kMaxSteps = 1e8;
 
 std::string Fmt(double value) {
   return DescribeNumber(value);
@@ -96,8 +94,9 @@ void ReadTimeStep(const YamlValue& value, Scenario& scenario) {
     value.Fail("the horizon tf - t0 = " + Fmt(span) + " is not an integer number of time steps (" +
                Fmt(span) + " / " + Fmt(scenario.time_step) + " = " + Fmt(steps) + ")");
   }
-  if (rounded > kMaxSteps) {
-    value.Fail("gives " + Fmt(rounded) + " steps over the horizon, more than " + Fmt(kMaxSteps));
+  if (rounded > limits::kMaxSteps) {
+    value.Fail("gives " + Fmt(rounded) + " steps over the horizon, more than " +
+               Fmt(limits::kMaxSteps));
   }
 }
 

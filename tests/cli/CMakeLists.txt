@@ -24,7 +24,7 @@ add_test(NAME cli.render_bad_input
 add_test(NAME cli.figure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure.sh $<TARGET_FILE:trackcover>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper_fig4.yaml ${CMAKE_CURRENT_BINARY_DIR}/figure)
-# Monte-Carlo evaluation (tools/cmd_montecarlo.cpp): threads, subsets, kill + resume, bad
+# Monte-Carlo evaluation (eval/, through tools/cmd_montecarlo.cpp): threads, subsets, kill + resume, bad
 # input, and mpirun -np 2 when Open MPI support was built.
 foreach(mc_test montecarlo_determinism montecarlo_resume montecarlo_bad_input)
   add_test(NAME cli.${mc_test}

@@ -1,17 +1,17 @@
 #pragma once
-// Shared by the coverage tests: the paper's scenario, analytic moments of the target model,
-// and detection probabilities estimated from sampled tracks.
+// Shared by the coverage tests: the paper's coverage model, analytic moments of the target
+// model, and detection probabilities estimated from sampled tracks. The paper's scenario is
+// support/paper_fig5.hpp's PaperFig5Scenario().
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-#include <string>
 #include <vector>
 
+#include "support/paper_fig5.hpp"
 #include "support/paper_model.hpp"
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/scenario.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 #include "trackcover/sim/target_model.hpp"
 
 namespace trackcover::testing {
@@ -25,10 +25,6 @@ inline sim::CoverageModel PaperCoverageModel(double margin = 60.0,
   settings.cell_size = 1.0;
   settings.margin = margin;
   return sim::CoverageModel::Build(PaperTableOneModel(), region, settings);
-}
-
-inline sim::Scenario PaperFig5Scenario() {
-  return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
 }
 
 // E[g(X)] for a scalar pdf by a fine midpoint rule over its support (point masses exactly).

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "coverage_cone.hpp"
+#include "coverage/cone.hpp"
 #include "trackcover/sim/random.hpp"
 
 using namespace trackcover;

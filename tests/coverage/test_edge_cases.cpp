@@ -100,8 +100,7 @@ TEST_CASE("disks straddling the region boundary see the mass beyond it", "[cover
 
 TEST_CASE("heading support across +-pi (open_field_normal.yaml): exact vs sampling, gradients",
           "[coverage][edge]") {
-  const sim::Scenario scenario = sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
-                                                       "/scenarios/open_field_normal.yaml");
+  const sim::Scenario scenario = testing::LoadShippedScenario("open_field_normal.yaml");
   const sim::TargetModel& target = scenario.target;
   REQUIRE(target.intervals[0].heading.low < std::numbers::pi);
   REQUIRE(target.intervals[0].heading.high > std::numbers::pi);

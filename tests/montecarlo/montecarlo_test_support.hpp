@@ -1,16 +1,13 @@
 #pragma once
 // Shared set-up for the Monte-Carlo tests: the paper's Fig. 5 scenario, coarsened in time so
 // that tens of thousands of tracks fit in memory, and its planning context built once.
-#include <string>
-
+#include "support/paper_fig5.hpp"
 #include "trackcover/planners/context.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 
 namespace trackcover::testing {
 
 inline sim::Scenario PaperFig5(double time_step = 0.1) {
-  sim::Scenario scenario =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  sim::Scenario scenario = PaperFig5Scenario();
   scenario.time_step = time_step;  // 50 s / 0.5 s = 100 steps: K x M positions stay small
   return scenario;
 }

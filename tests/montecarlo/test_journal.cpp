@@ -5,20 +5,20 @@
 #include <fstream>
 #include <iterator>
 
-#include "trackcover/planners/montecarlo_journal.hpp"
+#include "trackcover/eval/journal.hpp"
 
 using namespace trackcover;
 namespace fs = std::filesystem;
 
 namespace {
 
-planners::ConditionOutcome Outcome(int condition) {
-  planners::ConditionOutcome o;
+eval::ConditionOutcome Outcome(int condition) {
+  eval::ConditionOutcome o;
   o.condition = condition;
   o.seed = 100 + condition;
   o.track_seconds = 0.25;
   for (const char* name : {"grid", "random"}) {
-    planners::PlannerOutcome p;
+    eval::PlannerOutcome p;
     p.planner = name;
     p.pd_sum = {0.1 * condition, 1.0 / 3.0, -0.0, 5e-324};  // exact bits, subnormals included
     p.counts.inside = {1, 2, 3, 4};
@@ -33,10 +33,10 @@ planners::ConditionOutcome Outcome(int condition) {
   return o;
 }
 
-planners::JournalHeader Header() {
-  planners::JournalHeader h;
+eval::JournalHeader Header() {
+  eval::JournalHeader h;
   h.scenario_name = "paper_fig5";
-  h.scenario_hash = planners::Fnv1a64("name: paper_fig5\n");
+  h.scenario_hash = eval::Fnv1a64("name: paper_fig5\n");
   h.spec.planners = {"grid", "random"};
   h.spec.num_conditions = 5;
   h.spec.num_targets = 1000;
@@ -60,37 +60,36 @@ fs::path TempJournal(const std::string& name) {
 }  // namespace
 
 TEST_CASE("journal records round-trip exactly", "[montecarlo][journal]") {
-  const planners::ConditionOutcome o = Outcome(2);
-  const std::string bytes = planners::EncodeCondition(o);
-  const planners::ConditionOutcome back = planners::DecodeCondition(bytes);
-  CHECK(planners::EncodeCondition(back) == bytes);
+  const eval::ConditionOutcome o = Outcome(2);
+  const std::string bytes = eval::EncodeCondition(o);
+  const eval::ConditionOutcome back = eval::DecodeCondition(bytes);
+  CHECK(eval::EncodeCondition(back) == bytes);
   CHECK(back.planners[1].pd_sum == o.planners[1].pd_sum);
   CHECK(back.planners[0].counts.excess == o.planners[0].counts.excess);
-  CHECK(planners::EncodeHeader(planners::DecodeHeader(planners::EncodeHeader(Header()))) ==
-        planners::EncodeHeader(Header()));
-  CHECK_THROWS(planners::DecodeCondition(bytes.substr(0, bytes.size() - 1)));
+  CHECK(eval::EncodeHeader(eval::DecodeHeader(eval::EncodeHeader(Header()))) ==
+        eval::EncodeHeader(Header()));
+  CHECK_THROWS(eval::DecodeCondition(bytes.substr(0, bytes.size() - 1)));
 }
 
 TEST_CASE("a torn last record is dropped at every cut and appending resumes cleanly",
           "[montecarlo][journal]") {
   const fs::path path = TempJournal("torn.tcmj");
   {
-    planners::JournalWriter writer = planners::JournalWriter::Create(path, Header());
+    eval::JournalWriter writer = eval::JournalWriter::Create(path, Header());
     for (int c : {0, 3, 1})
-      writer.Append(planners::RecordKind::kCondition, planners::EncodeCondition(Outcome(c)));
+      writer.Append(eval::RecordKind::kCondition, eval::EncodeCondition(Outcome(c)));
   }
   const std::string whole = Slurp(path);
-  const planners::JournalContents full = planners::ReadJournal(path);
+  const eval::JournalContents full = eval::ReadJournal(path);
   REQUIRE(full.header.has_value());
   REQUIRE(full.conditions.size() == 3);
   CHECK(full.dropped_bytes == 0);
   const std::size_t last =
-      planners::FrameRecord(planners::RecordKind::kCondition, planners::EncodeCondition(Outcome(1)))
-          .size();
+      eval::FrameRecord(eval::RecordKind::kCondition, eval::EncodeCondition(Outcome(1))).size();
   const std::size_t good = whole.size() - last;
   for (std::size_t cut = good; cut < whole.size(); ++cut) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << whole.substr(0, cut);
-    const planners::JournalContents torn = planners::ReadJournal(path);
+    const eval::JournalContents torn = eval::ReadJournal(path);
     REQUIRE(torn.conditions.size() == 2);
     REQUIRE(torn.valid_bytes == good);
     REQUIRE(torn.dropped_bytes == cut - good);
@@ -99,14 +98,14 @@ TEST_CASE("a torn last record is dropped at every cut and appending resumes clea
   std::string corrupt = whole;
   corrupt[whole.size() - 10] ^= 0x40;
   std::ofstream(path, std::ios::binary | std::ios::trunc) << corrupt;
-  planners::JournalContents damaged = planners::ReadJournal(path);
+  eval::JournalContents damaged = eval::ReadJournal(path);
   CHECK(damaged.conditions.size() == 2);
   // Reopening cuts the tail; a new record then follows the good prefix.
   {
-    planners::JournalWriter writer = planners::JournalWriter::Reopen(path, damaged.valid_bytes);
-    writer.Append(planners::RecordKind::kCondition, planners::EncodeCondition(Outcome(4)));
+    eval::JournalWriter writer = eval::JournalWriter::Reopen(path, damaged.valid_bytes);
+    writer.Append(eval::RecordKind::kCondition, eval::EncodeCondition(Outcome(4)));
   }
-  const planners::JournalContents resumed = planners::ReadJournal(path);
+  const eval::JournalContents resumed = eval::ReadJournal(path);
   REQUIRE(resumed.conditions.size() == 3);
   CHECK(resumed.conditions[2].condition == 4);
   CHECK(resumed.dropped_bytes == 0);
@@ -114,17 +113,17 @@ TEST_CASE("a torn last record is dropped at every cut and appending resumes clea
 }
 
 TEST_CASE("a journal from a different run is told apart field by field", "[montecarlo][journal]") {
-  CHECK(planners::CompareHeaders(Header(), Header()).empty());
-  planners::JournalHeader other = Header();
+  CHECK(eval::CompareHeaders(Header(), Header()).empty());
+  eval::JournalHeader other = Header();
   other.spec.num_targets = 999;
   other.spec.planners = {"grid"};
-  const std::string diff = planners::CompareHeaders(Header(), other);
+  const std::string diff = eval::CompareHeaders(Header(), other);
   CHECK(diff.find("targets") != std::string::npos);
   CHECK(diff.find("planners") != std::string::npos);
   other = Header();
   other.scenario_hash ^= 1;
-  CHECK(planners::CompareHeaders(Header(), other).find("hash") != std::string::npos);
+  CHECK(eval::CompareHeaders(Header(), other).find("hash") != std::string::npos);
   other = Header();
   other.conditions = {0, 1, 2, 3};
-  CHECK(!planners::CompareHeaders(Header(), other).empty());
+  CHECK(!eval::CompareHeaders(Header(), other).empty());
 }

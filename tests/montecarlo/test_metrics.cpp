@@ -6,8 +6,8 @@
 #include <random>
 
 #include "montecarlo_test_support.hpp"
+#include "trackcover/eval/montecarlo.hpp"
 #include "trackcover/planners/evaluation.hpp"
-#include "trackcover/planners/montecarlo.hpp"
 #include "trackcover/sim/random.hpp"
 
 using namespace trackcover;
@@ -18,7 +18,7 @@ namespace {
 // tracks at t_k, so P_d is large enough to test; the guide tracks are not the test tracks.
 std::vector<std::vector<Eigen::Vector2d>> LatticeOnTheTarget(const sim::Scenario& scenario,
                                                              double spacing, bool doubled) {
-  const planners::TrackPositions guide = planners::SampleTrackPositions(scenario, 999, 500);
+  const eval::TrackPositions guide = eval::SampleTrackPositions(scenario, 999, 500);
   std::vector<std::vector<Eigen::Vector2d>> sensors;
   for (const auto& row : guide) {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -36,7 +36,7 @@ std::vector<std::vector<Eigen::Vector2d>> LatticeOnTheTarget(const sim::Scenario
 
 struct Measured {
   std::vector<double> pd_sum;
-  planners::TrackCounts counts;
+  eval::TrackCounts counts;
 };
 
 Measured Measure(const planners::PlanningContext& context,
@@ -47,8 +47,8 @@ Measured Measure(const planners::PlanningContext& context,
   Measured measured;
   const sim::NetworkPositions steps(sensors.begin() + 1, sensors.end());
   context.WorldStepCoverage().Objective(steps, radii, nullptr, &measured.pd_sum);
-  measured.counts = planners::CountTracks(
-      sensors, radii, planners::SampleTrackPositions(scenario, scenario.seed, tracks));
+  measured.counts = eval::CountTracks(sensors, radii,
+                                      eval::SampleTrackPositions(scenario, scenario.seed, tracks));
   return measured;
 }
 
@@ -116,14 +116,14 @@ TEST_CASE("CountTracks equals a brute-force count over all sensors and tracks",
     return Eigen::Vector2d(40.0 * sim::UniformOpen01(rng), 30.0 * sim::UniformOpen01(rng));
   };
   std::vector<std::vector<Eigen::Vector2d>> sensors(steps + 1);
-  planners::TrackPositions targets(steps + 1);
+  eval::TrackPositions targets(steps + 1);
   for (int k = 0; k <= steps; ++k) {
     for (int i = 0; i < n; ++i) sensors[k].push_back(uniform());
     for (int j = 0; j < m; ++j) targets[k].push_back(uniform());
   }
   sensors[5][1] = sensors[5][2];                                   // an exact overlap
   targets[6][3] = sensors[6][0] + Eigen::Vector2d(radii[0], 0.0);  // exactly on a FoV's rim
-  const planners::TrackCounts counts = planners::CountTracks(sensors, radii, targets);
+  const eval::TrackCounts counts = eval::CountTracks(sensors, radii, targets);
   std::vector<char> seen(m, 0);
   std::uint64_t detected = 0;
   for (int k = 1; k <= steps; ++k) {

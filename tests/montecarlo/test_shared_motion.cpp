@@ -6,9 +6,9 @@
 #include <set>
 
 #include "montecarlo_test_support.hpp"
+#include "trackcover/eval/journal.hpp"
+#include "trackcover/eval/montecarlo.hpp"
 #include "trackcover/planners/evaluation.hpp"
-#include "trackcover/planners/montecarlo.hpp"
-#include "trackcover/planners/montecarlo_journal.hpp"
 #include "trackcover/sim/mission.hpp"
 
 using namespace trackcover;
@@ -16,8 +16,8 @@ using namespace trackcover;
 namespace {
 
 // Metrics 2 and 3 (and the overlap) rebuilt from the world's own detection events.
-planners::TrackCounts CountsFromEvents(const sim::MissionRecord& record, int steps) {
-  planners::TrackCounts counts;
+eval::TrackCounts CountsFromEvents(const sim::MissionRecord& record, int steps) {
+  eval::TrackCounts counts;
   counts.inside.assign(steps, 0);
   counts.detected.assign(steps, 0);
   counts.excess.assign(steps, 0);
@@ -38,12 +38,12 @@ planners::TrackCounts CountsFromEvents(const sim::MissionRecord& record, int ste
 }
 
 // The encoded record with its timings zeroed: everything that must be reproducible.
-std::string Reproducible(planners::ConditionOutcome outcome) {
+std::string Reproducible(eval::ConditionOutcome outcome) {
   outcome.track_seconds = 0.0;
-  for (planners::PlannerOutcome& p : outcome.planners) {
+  for (eval::PlannerOutcome& p : outcome.planners) {
     p.plan_seconds = p.fly_seconds = p.metric_seconds = 0.0;
   }
-  return planners::EncodeCondition(outcome);
+  return eval::EncodeCondition(outcome);
 }
 
 }  // namespace
@@ -53,7 +53,7 @@ TEST_CASE("flying once without targets equals flying the world with the M target
   const planners::PlanningContext& context = testing::PaperFig5Context(0.1);
   const sim::Scenario& base = context.scenario();
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  planners::MonteCarloSpec spec;
+  eval::MonteCarloSpec spec;
   spec.planners = {"grid", "random"};
   spec.num_conditions = 3;
   spec.num_targets = 300;
@@ -62,12 +62,11 @@ TEST_CASE("flying once without targets equals flying the world with the M target
   for (const sim::SensorSpec& s : base.sensors) radii.push_back(s.fov_radius);
 
   for (int c = 0; c < spec.num_conditions; ++c) {
-    const planners::ConditionOutcome outcome =
-        planners::EvaluateCondition(context, registry, spec, c);
+    const eval::ConditionOutcome outcome = eval::EvaluateCondition(context, registry, spec, c);
     REQUIRE(outcome.seed == spec.base_seed + static_cast<std::uint64_t>(c));
     for (std::size_t p = 0; p < spec.planners.size(); ++p) {
       const std::string& name = spec.planners[p];
-      const sim::Scenario scenario = planners::ConditionScenario(base, name, outcome.seed);
+      const sim::Scenario scenario = eval::ConditionScenario(base, name, outcome.seed);
       const planners::PlannerEntry* entry = registry.Find(name);
       auto make = [&] {
         return entry->make(context,
@@ -89,16 +88,16 @@ TEST_CASE("flying once without targets equals flying the world with the M target
         }
       }
       // The same tracks the evaluation sampled.
-      const planners::TrackPositions tracks =
-          planners::SampleTrackPositions(scenario, outcome.seed, spec.num_targets);
+      const eval::TrackPositions tracks =
+          eval::SampleTrackPositions(scenario, outcome.seed, spec.num_targets);
       for (std::size_t k = 0; k < tracks.size(); ++k) {
         for (int m = 0; m < spec.num_targets; ++m) {
           REQUIRE(record.target_positions[k][m] == tracks[k][m]);
         }
       }
       // Identical detection-derived metrics, from the world's events and from the shared fly.
-      const planners::TrackCounts from_events = CountsFromEvents(record, base.NumSteps());
-      const planners::PlannerOutcome& measured = outcome.planners[p];
+      const eval::TrackCounts from_events = CountsFromEvents(record, base.NumSteps());
+      const eval::PlannerOutcome& measured = outcome.planners[p];
       CHECK(measured.counts.inside == from_events.inside);
       CHECK(measured.counts.detected == from_events.detected);
       CHECK(measured.counts.excess == from_events.excess);
@@ -112,16 +111,16 @@ TEST_CASE("a condition evaluated alone equals the same condition inside a run",
           "[montecarlo][shared-motion]") {
   const planners::PlanningContext& context = testing::PaperFig5Context(0.1);
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  planners::MonteCarloSpec spec;
+  eval::MonteCarloSpec spec;
   spec.planners = {"random", "grid"};
   spec.num_conditions = 4;
   spec.num_targets = 100;
   spec.base_seed = 7;
   std::vector<std::string> in_order;
   for (int c = 0; c < spec.num_conditions; ++c) {
-    in_order.push_back(Reproducible(planners::EvaluateCondition(context, registry, spec, c)));
+    in_order.push_back(Reproducible(eval::EvaluateCondition(context, registry, spec, c)));
   }
   // Condition 3 first and alone: nothing carries over from earlier conditions.
-  CHECK(Reproducible(planners::EvaluateCondition(context, registry, spec, 3)) == in_order[3]);
+  CHECK(Reproducible(eval::EvaluateCondition(context, registry, spec, 3)) == in_order[3]);
   CHECK(in_order[0] != in_order[1]);
 }

@@ -1,19 +1,19 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "trackcover/planners/montecarlo.hpp"
+#include "trackcover/eval/montecarlo.hpp"
 
 using namespace trackcover;
 
 TEST_CASE("summaries are the mean and sample SD over conditions", "[montecarlo][summary]") {
-  planners::MonteCarloSpec spec;
+  eval::MonteCarloSpec spec;
   spec.planners = {"a"};
   spec.num_targets = 4;
-  std::vector<planners::ConditionOutcome> outcomes;
+  std::vector<eval::ConditionOutcome> outcomes;
   for (int c = 0; c < 3; ++c) {
-    planners::ConditionOutcome o;
+    eval::ConditionOutcome o;
     o.condition = c;
-    planners::PlannerOutcome p;
+    eval::PlannerOutcome p;
     p.planner = "a";
     p.pd_sum = {0.1 * c, 0.2};
     p.objective = 0.5 * (0.1 * c + 0.2);
@@ -24,9 +24,9 @@ TEST_CASE("summaries are the mean and sample SD over conditions", "[montecarlo][
     o.planners.push_back(p);
     outcomes.push_back(o);
   }
-  const auto summaries = planners::Summarise(spec, 2, outcomes);
+  const auto summaries = eval::Summarise(spec, 2, outcomes);
   REQUIRE(summaries.size() == 1);
-  const planners::PlannerSummary& s = summaries[0];
+  const eval::PlannerSummary& s = summaries[0];
   CHECK(s.analytic.mean[0] == Approx(0.1));
   CHECK(s.analytic.sd[0] == Approx(0.1));  // values 0, 0.1, 0.2
   CHECK(s.analytic.sd[1] == Approx(0.0).margin(1e-15));
@@ -35,6 +35,6 @@ TEST_CASE("summaries are the mean and sample SD over conditions", "[montecarlo][
   CHECK(s.overcount.mean[1] == Approx(1.0 / 12.0));
   CHECK(s.overlap_conditions == 1);
   CHECK(s.objective.mean == Approx(0.15));
-  CHECK(planners::ConditionSeed(10, 5) == 15);
-  CHECK(planners::ConditionSeed(~0ULL, 1) == 0);  // wraps, by definition
+  CHECK(eval::ConditionSeed(10, 5) == 15);
+  CHECK(eval::ConditionSeed(~0ULL, 1) == 0);  // wraps, by definition
 }

@@ -7,16 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "support/paper_fig5.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 
 namespace trackcover::planners::testing {
 
-// A shipped scenario file (scenarios/), paper_fig5 unless told.
-inline sim::Scenario ShippedScenario(const std::string& file = "paper_fig5.yaml") {
-  return sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + file);
+// A shipped scenario file (scenarios/), paper_fig5 unless told (support/paper_fig5.hpp).
+inline sim::Scenario ShippedScenario(
+    const std::string& file = trackcover::testing::kPaperFig5File) {
+  return trackcover::testing::LoadShippedScenario(file);
 }
 
 inline sim::PlannerParam Param(std::string key, std::string value) {

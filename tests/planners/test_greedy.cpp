@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "../../planners/src/arrival_table.hpp"
-#include "../../planners/src/greedy_planner.hpp"
+#include "greedy/arrival_table.hpp"
+#include "greedy/greedy_planner.hpp"
 #include "planner_test_support.hpp"
 #include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "../../planners/src/potential_planner.hpp"
 #include "planner_test_support.hpp"
+#include "potential/potential_planner.hpp"
 #include "support/workload.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"

@@ -4,10 +4,11 @@
 #include <numeric>
 #include <sstream>
 
-#include "../../planners/src/assignment.hpp"
-#include "../../planners/src/grid_planner.hpp"
-#include "../../planners/src/random_planner.hpp"
-#include "../../planners/src/site_planner.hpp"
+#include "sites/assignment.hpp"
+#include "sites/grid_planner.hpp"
+#include "sites/random_planner.hpp"
+#include "sites/site_planner.hpp"
+#include "support/paper_fig5.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/mission.hpp"
@@ -154,8 +155,7 @@ std::uint64_t Fingerprint(const sim::MissionRecord& record) {
 }  // namespace
 
 TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint", "[determinism]") {
-  sim::Scenario scenario =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+  sim::Scenario scenario = testing::PaperFig5Scenario();
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   for (const char* name : {"grid", "random"}) {
     scenario.planner.name = name;

@@ -4,8 +4,8 @@
 
 #include "planner_test_support.hpp"
 #include "support/workload.hpp"
+#include "trackcover/eval/montecarlo.hpp"
 #include "trackcover/planners/evaluation.hpp"
-#include "trackcover/planners/montecarlo.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
@@ -72,7 +72,7 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   }
   // Accepted iterations never lower the merit (one sensor: no separation multipliers, so one
   // round; on two levels the history holds two problems' merits, checked round by round in
-  // test_control_problem).
+  // test_vim_optimizer).
   if (coarse_steps == "0") {
     const auto& history = vim.report.objective_history;
     REQUIRE(history.size() > 2);
@@ -125,7 +125,7 @@ TEST_CASE("vim is not beaten by a baseline on the paper scenarios", "[vim][paper
     const planners::PlanningContext context(base);
     for (const std::uint64_t seed : seeds) {
       const auto fly = [&](const std::string& name) {
-        const sim::Scenario condition = planners::ConditionScenario(base, name, seed);
+        const sim::Scenario condition = eval::ConditionScenario(base, name, seed);
         const planners::PlannerEntry& entry = *registry.Find(name);
         auto planner = entry.make(
             context, planners::ValidateParams(name, entry.params, condition.planner.params));

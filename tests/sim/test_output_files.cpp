@@ -4,9 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <system_error>
 
 #include "trackcover/sim/output_files.hpp"
 
@@ -63,17 +65,27 @@ TEST_CASE("output files: a non-finite JSON value names its key", "[output_files]
   CHECK(OutputErrorOf([&] { trackcover::sim::FormatNumber(std::nan("")); }).find("NaN") == 0);
 }
 
+// Needs /dev/full, so hidden from the discovered tests ("[.dev_full]"): ctest runs it as
+// sim.output_files.dev_full (tests/CMakeLists.txt), whose SKIP_REGULAR_EXPRESSION matches the
+// warning below, so where /dev/full is missing ctest reports it Skipped, not Passed. By hand:
+//   build/bin/test_sim "[dev_full]"
+// TRACKCOVER_DEV_FULL replaces the path, to see the skip where /dev/full exists:
+//   TRACKCOVER_DEV_FULL=/nonexistent ctest --test-dir build -R dev_full
+// (an existing file that is not a full device would make the case fail).
 TEST_CASE("output files: a full disk gives an error naming the file and leaves no temporary",
-          "[output_files]") {
-  if (!fs::exists("/dev/full")) {
-    WARN("no /dev/full: the full-disk case is not exercised here");
+          "[output_files][.dev_full]") {
+  const char* const override_path = std::getenv("TRACKCOVER_DEV_FULL");
+  const fs::path dev_full = override_path && *override_path ? override_path : "/dev/full";
+  std::error_code missing;
+  if (!fs::exists(dev_full, missing)) {
+    WARN("skipped: " << dev_full.string() << " is missing");  // first, so never wrapped
     return;
   }
   // The temporary name is path + ".tmp.<pid>"; pointing it at /dev/full makes every write
   // fail with ENOSPC, as a full disk does, without touching any real file system.
   const fs::path dir = FreshDir("full_disk");
   const fs::path file = dir / "summary.json";
-  fs::create_symlink("/dev/full", dir / ("summary.json.tmp." + std::to_string(::getpid())));
+  fs::create_symlink(dev_full, dir / ("summary.json.tmp." + std::to_string(::getpid())));
   const std::string message =
       OutputErrorOf([&] { trackcover::sim::WriteFileAtomically(file, std::string(1 << 16, 'x')); });
   CHECK(message.find(file.string()) != std::string::npos);

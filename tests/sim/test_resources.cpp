@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "support/paper_fig5.hpp"
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/resources.hpp"
@@ -19,13 +20,13 @@ using trackcover::sim::LoadScenarioText;
 using trackcover::sim::ScenarioError;
 
 std::string ReadScenario(const std::string& name) {
-  std::ifstream in(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + name);
+  std::ifstream in(trackcover::testing::ShippedScenarioPath(name));
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // paper_fig5 with one textual edit (the regex must match).
 std::string Fig5With(const std::string& pattern, const std::string& replacement) {
-  const std::string text = ReadScenario("paper_fig5.yaml");
+  const std::string text = ReadScenario(trackcover::testing::kPaperFig5File);
   const std::string edited = std::regex_replace(text, std::regex(pattern), replacement);
   REQUIRE(edited != text);
   return edited;
@@ -45,8 +46,7 @@ std::string RefusedKey(const std::string& text) {
 }
 
 trackcover::sim::Scenario Fig4Scenario() {
-  return trackcover::sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
-                                           "/scenarios/paper_fig4.yaml");
+  return trackcover::testing::LoadShippedScenario("paper_fig4.yaml");
 }
 
 // paper_fig4's target (Table I) at 50 uniform times, on 2 threads.
@@ -73,8 +73,8 @@ TEST_CASE("resources: shipped scenarios and the benchmarked n = 1000, K = 500 ar
 
 TEST_CASE("resources: absurd sizes are refused at the key to change", "[resources]") {
   // 10^10 belief cells.
-  CHECK(RefusedKey(ReadScenario("paper_fig5.yaml") + "coverage:\n  cell_size: 0.005\n") ==
-        "coverage.cell_size");
+  CHECK(RefusedKey(ReadScenario(trackcover::testing::kPaperFig5File) +
+                   "coverage:\n  cell_size: 0.005\n") == "coverage.cell_size");
   // 10^9 steps (K must stay an int), and 5e7 steps whose mission record would not fit.
   CHECK(RefusedKey(Fig5With("time_step: 0.1", "time_step: 0.00000005")) == "time_step");
   CHECK(RefusedKey(Fig5With("time_step: 0.1", "time_step: 0.000001")) == "time_step");

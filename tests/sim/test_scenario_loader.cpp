@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/paper_fig5.hpp"
 #include "trackcover/sim/scenario.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
@@ -124,7 +125,7 @@ void CheckEdit(const std::string& from, const std::string& to, int line, const s
 }
 
 std::string ScenarioPath(const std::string& name) {
-  return std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/" + name;
+  return trackcover::testing::ShippedScenarioPath(name);
 }
 
 }  // namespace
@@ -187,7 +188,7 @@ TEST_CASE("loader: every file in scenarios/ loads", "[scenario_loader]") {
 }
 
 TEST_CASE("loader: paper_fig5 is exactly Table I", "[scenario_loader]") {
-  const Scenario s = LoadScenarioFile(ScenarioPath("paper_fig5.yaml"));
+  const Scenario s = trackcover::testing::PaperFig5Scenario();  // the tests' fixture, too
   CHECK(s.t0 == 0.0);
   CHECK(s.tf == 50.0);
   CHECK(s.NumSteps() == 500);
@@ -634,7 +635,7 @@ TEST_CASE("loader: YAML syntax errors and files", "[scenario_loader]") {
   }
   SECTION("errors from a file name the file") {
     try {
-      LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+      LoadScenarioFile(ScenarioPath(trackcover::testing::kPaperFig5File));
     } catch (...) {
       FAIL("paper_fig5.yaml must load");
     }

@@ -1,31 +1,17 @@
 #pragma once
 // Planner name -> factory. Filled by an explicit call (BuiltinPlanners), never by static
 // initialisers, which a static library's linker may drop.
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "trackcover/planners/context.hpp"
 #include "trackcover/planners/params.hpp"
+#include "trackcover/planners/planner_entry.hpp"
 #include "trackcover/sim/planner.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 namespace trackcover::planners {
-
-// The context outlives the planner; planners take their shared belief from it.
-using PlannerFactory =
-    std::function<std::unique_ptr<sim::Planner>(const PlanningContext&, const ParamValues&)>;
-
-struct PlannerEntry {
-  std::string name;
-  std::string summary;
-  std::vector<ParamDecl> params;
-  PlannerFactory make;
-  // Optional: checks of the whole scenario (problem sizes) that Validate runs after the
-  // parameters, before anything is built; throws ScenarioError.
-  std::function<void(const sim::Scenario&, const ParamValues&)> check;
-};
 
 class PlannerRegistry {
  public:
@@ -42,7 +28,7 @@ class PlannerRegistry {
   std::vector<PlannerEntry> entries_;
 };
 
-// Every planner that ships with trackcover.
+// Every planner that ships with trackcover (builtin_planners.cpp).
 PlannerRegistry BuiltinPlanners();
 
 }  // namespace trackcover::planners

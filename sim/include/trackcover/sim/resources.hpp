@@ -1,8 +1,11 @@
 #pragma once
-// Size limits, checked before any heavy work: a scenario or an option that would need more
-// memory or time than this project's machines have (2 cores, 24 GiB shared by several jobs) is
-// refused, saying what to change. Every limit is defined here once, with its reason; the
-// estimates are upper bounds and their formulas are in docs/hardening.md ("Resource limits").
+// Size and work limits, checked before any heavy work: a scenario or an option that would need
+// more memory or time than one trackcover process plans for is refused, saying what to change.
+// This is the one home of every such limit (scenario, planner, Monte-Carlo and rendering), each
+// defined once with its reason; the estimates are upper bounds and their formulas are in
+// docs/hardening.md ("Resource limits"). Only the CLI11 ranges of option values stay in
+// tools/command_line.cpp, which links no library of ours: they bound the values an option may
+// take, and the limits here refuse far less.
 #include <optional>
 #include <string>
 
@@ -11,9 +14,12 @@
 namespace trackcover::sim {
 
 namespace limits {
-// Estimated peak memory of one trackcover process: a third of the 24 GiB machine, which two or
-// three jobs share. The estimates bound real use from above.
+// The memory budget: the estimated peak memory one trackcover process plans for, so two or three
+// jobs share a typical 16-32 GiB workstation. Every memory check compares its estimate, an upper
+// bound on real use, with this.
 inline constexpr double kMemoryBytes = 8.0 * 1024 * 1024 * 1024;
+
+// Scenario limits (the loader, EstimateResources and CheckScenarioResources).
 // Vehicles in one scenario: placing uniform starts and checking explicit ones compare every
 // pair, ~10^10 distance tests at 10^5 (tens of seconds); Box2D holds ~1 KB per body.
 inline constexpr double kMaxSensors = 1e5;
@@ -23,6 +29,12 @@ inline constexpr double kMaxVehicleSubSteps = 1e10;
 // Hulls smaller than this are below what Box2D resolves (linear slop 0.005 m) and need
 // millions of sub-steps per world step (a sub-step moves a hull at most its diameter).
 inline constexpr double kMinHullRadius = 0.01;
+// World steps K = (tf - t0) / time_step: keeps K an int; the memory and work limits refuse far
+// fewer in practice.
+inline constexpr double kMaxSteps = 1e8;
+// Rejection sampling of uniform starts gives up after this many draws per vehicle: the region is
+// then so full that a uniform placement is no longer what the user asked for.
+inline constexpr int kMaxPlacementAttempts = 10000;
 // Belief grid nodes (region plus margin over the cell size): grid indices are ints, and a
 // box of them all is 1.6 GB as doubles.
 inline constexpr double kMaxGridNodes = 2e8;
@@ -35,6 +47,39 @@ inline constexpr double kMaxGaussianSubsamples = 1e4;
 // Grid cells the target may move in one interval: the kernel's offsets are ints, and 10^8
 // cells is 10^5 km at a 1 m cell, far beyond any region.
 inline constexpr double kMaxReachCells = 1e8;
+
+// Planner limits (checked by the registry's Validate, before any work).
+// NLP variables (K (nx + 2) per vehicle) Ipopt is given at most: its sparse factorisation
+// grows faster than linearly (n = 5, K = 100: 2000 variables, ~70 s on this machine) and its
+// indices are ints; 2e5 already means hours.
+inline constexpr double kMaxDirectVariables = 2e5;
+
+// Monte-Carlo limits (eval's run request).
+// Sampled track positions of one Monte-Carlo run, conditions x planners x M x (K + 1): each is
+// drawn and tested against every FoV, ~20 ns on this machine, so 10^11 is about half an hour
+// per core.
+inline constexpr double kMaxTrackSteps = 1e11;
+// Plans of one Monte-Carlo run, conditions x planners: vim takes seconds per plan on
+// paper_fig5, so 10^5 is days even when most planners are cheap.
+inline constexpr double kMaxPlans = 1e5;
+// Bytes per planner, condition and step of the Monte-Carlo outcomes kept for the outputs
+// (counts and P_d sums), and per sampled track and step of one worker's track table.
+inline constexpr double kOutcomeStepBytes = 40;
+inline constexpr double kTrackStepBytes = 16;
+
+// Rendering limits (the CLI's --video, --frames, --fps and --size).
+// Rendering work: frames x pixels. One 1280x720 frame takes ~5.8 ms to draw and encode here
+// (docs/render.md), so 10^12 pixels (~1.1e6 such frames) is about 1.7 h.
+inline constexpr double kMaxRenderPixels = 1e12;
+// PNG frames written by --frames: ~0.1-0.3 MB each at 1280x720, so 10^5 is tens of GB.
+inline constexpr double kMaxPngFrames = 1e5;
+// Frame width and height of --size, in pixels: at 8192x8192 a frame's RGBA buffer and its
+// read-back copy already take 512 MiB (the renderer itself accepts up to 16384), and sides of
+// at least 16 keep a frame from being degenerate.
+inline constexpr int kMinFrameSide = 16;
+inline constexpr int kMaxFrameSide = 8192;
+// Frames per second of --fps: far above any video's rate; kMaxRenderPixels bounds the work.
+inline constexpr int kMaxFps = 1000;
 }  // namespace limits
 
 // What a scenario needs, from its sizes alone (nothing is allocated).

@@ -1,0 +1,88 @@
+// Rank 0's output folder: the journal created, or reopened for --resume, and the files of a
+// previous run or an interrupted one cleared away. Nothing outside the run's own names is
+// ever touched.
+#include <cstdio>
+#include <set>
+
+#include "run_steps.hpp"
+#include "trackcover/sim/output_folders.hpp"
+
+namespace trackcover::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Everything a run writes besides the journal (DIR and DIR/plots): --force removes these,
+// --resume removes their leftover temporaries.
+constexpr const char* kOutputs[] = {"pd_vs_time.csv", "per_condition.csv", "summary.json",
+                                    "report.md",      "fig8.png",          "fig7.png"};
+constexpr const char* kPlotFiles[] = {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"};
+
+bool IsLeftover(const std::string& name) {
+  return name.find(".tmp.") != std::string::npos ||
+         (name.size() > 5 && name.compare(name.size() - 5, 5, ".part") == 0);
+}
+
+void RemovePreviousRun(const fs::path& dir) {
+  fs::remove(dir / kJournalFile);
+  for (const char* name : kOutputs) fs::remove(dir / name);
+  for (const char* name : kPlotFiles) fs::remove(dir / "plots" / name);
+  RemoveLeftovers(dir);
+}
+
+}  // namespace
+
+// A kill during the output phase can leave WriteFileAtomically's or gnuplot's temporaries.
+void RemoveLeftovers(const fs::path& dir) {
+  for (const fs::path& d : {dir, dir / "plots"}) {
+    if (!fs::is_directory(d)) continue;
+    for (const fs::directory_entry& entry : fs::directory_iterator(d)) {
+      if (entry.is_regular_file() && IsLeftover(entry.path().filename().string())) {
+        fs::remove(entry.path());
+      }
+    }
+  }
+}
+
+RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader& header) {
+  RootSetup setup;
+  const fs::path& out = request.out;
+  const fs::path journal = out / kJournalFile;
+  if (!request.resume) {
+    sim::PrepareOutputDirectory(out, request.force);
+    RemovePreviousRun(out);
+    setup.journal.emplace(JournalWriter::Create(journal, header));
+    setup.todo = header.conditions;
+    return setup;
+  }
+  if (!fs::exists(journal)) {
+    throw sim::InputError("--resume: " + out.string() + " holds no " + kJournalFile +
+                          " (nothing to resume); run without --resume");
+  }
+  JournalContents contents = ReadJournal(journal);
+  if (!contents.header) {
+    throw sim::InputError("--resume: " + journal.string() +
+                          " has no readable header; start over with --force");
+  }
+  const std::string diff = CompareHeaders(*contents.header, header);
+  if (!diff.empty()) {
+    throw sim::InputError("--resume: the journal in " + out.string() +
+                          " was written by a different run:\n" + diff +
+                          "use another --out, or --force to start over");
+  }
+  if (contents.dropped_bytes > 0) {
+    std::fprintf(stderr, "note: dropped %llu bytes of a torn record left by an interrupted run\n",
+                 static_cast<unsigned long long>(contents.dropped_bytes));
+  }
+  RemoveLeftovers(out);
+  setup.journal.emplace(JournalWriter::Reopen(journal, contents.valid_bytes));
+  std::set<int> finished;
+  for (const ConditionOutcome& c : contents.conditions) finished.insert(c.condition);
+  for (int c : header.conditions) {
+    if (finished.count(c) == 0) setup.todo.push_back(c);
+  }
+  setup.already = header.conditions.size() - setup.todo.size();
+  return setup;
+}
+
+}  // namespace trackcover::eval

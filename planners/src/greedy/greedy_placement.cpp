@@ -1,0 +1,272 @@
+#include "greedy/greedy_placement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+namespace trackcover::planners {
+namespace {
+
+// Coarse columns sample P_d every this many seconds (rounded to whole steps): at a fixed site the
+// P_d time profile is about (sigma + r) / target speed wide, over 0.5 s for Table I past the
+// first seconds, so the sampled sum is close to the per-step sum. Accepted sites are valued
+// per step exactly.
+constexpr double kBlockSeconds = 0.5;
+// Arrival means within this fraction of the smallest FoV radius of the site.
+constexpr double kArrivalTolerance = 0.2;
+constexpr int kMaxRefineEvaluations = 400;
+// Arrival tables span +-(region size) with this many intervals per half-axis (9.4 m on
+// paper_fig5, where interpolating the single integrator's arrival costs under 0.5 s).
+constexpr double kArrivalIntervals = 64.0;
+
+bool SameDynamics(const sim::VehicleDynamics& a, const sim::VehicleDynamics& b) {
+  return a.a.rows() == b.a.rows() && a.a == b.a && a.b == b.b;
+}
+
+}  // namespace
+
+GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
+                                           const sim::Scenario& scenario,
+                                           const GreedyOptions& options)
+    : coverage_(world_steps),
+      options_(options),
+      region_(scenario.region),
+      time_step_(scenario.time_step),
+      steps_(world_steps.NumTimes()) {
+  stride_ = std::max(1, static_cast<int>(std::lround(kBlockSeconds / time_step_)));
+  const double h = options.grid_spacing;
+  for (double y = region_.y_min + 0.5 * h; y < region_.y_max; y += h) {
+    for (double x = region_.x_min + 0.5 * h; x < region_.x_max; x += h) {
+      candidates_.emplace_back(x, y);
+    }
+  }
+  double min_fov = std::numeric_limits<double>::infinity();
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    if (std::find(radii_.begin(), radii_.end(), sensor.fov_radius) == radii_.end()) {
+      radii_.push_back(sensor.fov_radius);
+    }
+    min_fov = std::min(min_fov, sensor.fov_radius);
+  }
+
+  // Columns: one independent task per candidate, so any thread count gives the same numbers.
+  const int blocks = (steps_ + stride_ - 1) / stride_;
+  columns_.assign(radii_.size(), std::vector<Column>(candidates_.size()));
+  auto fill = [&](int worker, int workers) {
+    std::vector<double> sample(blocks);
+    for (std::size_t ri = 0; ri < radii_.size(); ++ri) {
+      for (std::size_t c = worker; c < candidates_.size(); c += workers) {
+        int first = blocks;
+        for (int b = 0; b < blocks; ++b) {
+          const int begin = b * stride_;  // 0-based coverage index of the block's first step
+          const int length = std::min(stride_, steps_ - begin);
+          sample[b] = length * coverage_.Pd(begin + length / 2, candidates_[c], radii_[ri]);
+          if (sample[b] > 0.0 && first == blocks) first = b;
+        }
+        Column& column = columns_[ri][c];
+        column.first_block = first;
+        column.tail.assign(blocks - first + 1, 0.0);
+        for (int b = blocks - 1; b >= first; --b) {
+          column.tail[b - first] = column.tail[b - first + 1] + sample[b];
+        }
+      }
+    }
+  };
+  const int workers = std::max(1, options.threads);
+  if (workers == 1) {
+    fill(0, 1);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(fill, w, workers);
+    for (std::thread& t : pool) t.join();
+  }
+  for (const std::vector<Column>& columns : columns_) {
+    std::vector<double>& totals = column_totals_.emplace_back();
+    for (const Column& column : columns) totals.push_back(column.tail.front());
+    std::vector<int>& order = by_total_.emplace_back(totals.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return totals[a] > totals[b]; });
+  }
+
+  if (options.value == GreedyValue::kArrival) {
+    const Eigen::Vector2d extent(region_.Width(), region_.Height());
+    const double spacing = extent.maxCoeff() / kArrivalIntervals;
+    for (const sim::SensorSpec& sensor : scenario.sensors) {
+      const bool known = std::any_of(dynamics_.begin(), dynamics_.end(), [&](const auto& d) {
+        return SameDynamics(d, sensor.dynamics);
+      });
+      if (known) continue;
+      dynamics_.push_back(sensor.dynamics);
+      tables_.emplace_back(sim::Discretize(sensor.dynamics, time_step_), options.control_weight,
+                           extent, spacing, kArrivalTolerance * min_fov, steps_);
+    }
+  }
+}
+
+GreedyPrecomputation::Kind GreedyPrecomputation::KindOf(const sim::SensorSpec& sensor) const {
+  Kind kind;
+  const auto radius = std::find(radii_.begin(), radii_.end(), sensor.fov_radius);
+  if (radius == radii_.end()) {
+    throw std::invalid_argument("greedy: a sensor's FoV radius was not precomputed");
+  }
+  kind.radius = static_cast<int>(radius - radii_.begin());
+  if (options_.value == GreedyValue::kArrival) {
+    const auto table = std::find_if(dynamics_.begin(), dynamics_.end(), [&](const auto& d) {
+      return SameDynamics(d, sensor.dynamics);
+    });
+    if (table == dynamics_.end()) {
+      throw std::invalid_argument("greedy: a sensor's dynamics were not precomputed");
+    }
+    kind.table = static_cast<int>(table - dynamics_.begin());
+  }
+  return kind;
+}
+
+double GreedyPrecomputation::ColumnValue(int radius_index, int candidate, int first_step) const {
+  // Steps are 1-based (t_1 .. t_K); block b holds coverage indices [b stride, (b + 1) stride).
+  const Column& column = columns_[radius_index][candidate];
+  const int f = column.first_block;
+  const int blocks = static_cast<int>(column.tail.size()) - 1 + f;
+  const int index = std::max(first_step, 1) - 1;
+  const int b = index / stride_;
+  if (b < f) return column.tail.front();
+  if (b >= blocks) return 0.0;
+  const double block_total = column.tail[b - f] - column.tail[b + 1 - f];
+  const int length = std::min(stride_, steps_ - b * stride_);
+  const int counted = b * stride_ + length - index;
+  return column.tail[b + 1 - f] + block_total * counted / length;
+}
+
+double GreedyPrecomputation::ExactValue(int radius_index, const Eigen::Vector2d& site,
+                                        int first_step) const {
+  double sum = 0.0;
+  for (int k = std::max(first_step, 1) - 1; k < steps_; ++k) {
+    sum += coverage_.Pd(k, site, radii_[radius_index]);
+  }
+  return sum;
+}
+
+int GreedyPrecomputation::FirstStep(const Kind& kind, const Eigen::Vector2d& start,
+                                    const Eigen::Vector2d& site) const {
+  if (kind.table < 0) return 1;  // kHorizon: the whole of (T0, Tf]
+  // P_d counts from the first world step at or after arrival.
+  const double steps = tables_[kind.table].Steps(site - start);
+  return std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
+}
+
+GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
+                                            const std::vector<Eigen::Vector2d>& starts) const {
+  const int n = scenario.NumSensors();
+  if (static_cast<int>(starts.size()) != n) {
+    throw std::invalid_argument("greedy: one start per sensor is required");
+  }
+  std::vector<Kind> kinds;
+  for (const sim::SensorSpec& sensor : scenario.sensors) kinds.push_back(KindOf(sensor));
+  const bool arrival = options_.value == GreedyValue::kArrival;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double range = options_.comm_range > 0.0 ? options_.comm_range : inf;
+
+  GreedyPlacement placement;
+  std::vector<double> placed_radii;
+  std::vector<char> free(n, 1);
+  // Per candidate: min over placed sites of (distance - r_l), and whether one is within range.
+  std::vector<double> clearance(candidates_.size(), inf);
+  std::vector<char> in_range(candidates_.size(), 1);
+
+  auto feasible = [&](const Eigen::Vector2d& s, double r, double hull) {
+    if (s.x() < region_.x_min + hull || s.x() > region_.x_max - hull ||
+        s.y() < region_.y_min + hull || s.y() > region_.y_max - hull) {
+      return false;
+    }
+    bool reachable = placement.sites.empty();
+    for (std::size_t l = 0; l < placement.sites.size(); ++l) {
+      const double d = (s - placement.sites[l]).norm();
+      if (d < r + placed_radii[l]) return false;
+      reachable = reachable || d <= range;
+    }
+    return reachable;
+  };
+
+  double total = 0.0;
+  for (int round = 0; round < n; ++round) {
+    // Who may take this site: any free vehicle (kArrival), or sensor `round` (kHorizon).
+    std::vector<int> takers;
+    for (int v = 0; v < n; ++v) {
+      if (arrival ? free[v] != 0 : v == round) takers.push_back(v);
+    }
+    double best_value = -1.0;
+    int best_vehicle = takers.front();
+    int best_candidate = -1;
+    for (int v : takers) {
+      const int ri = kinds[v].radius;
+      const double r = radii_[ri];
+      const std::vector<double>& totals = column_totals_[ri];
+      for (const int c : by_total_[ri]) {
+        if (totals[c] < best_value) break;  // this and every later one cannot reach the best
+        if (clearance[c] < r || !in_range[c]) continue;
+        const int first = FirstStep(kinds[v], starts[v], candidates_[c]);
+        const double value = ColumnValue(ri, c, first);
+        // The best value's first (vehicle, candidate) in index order, as a scan in that
+        // order would keep: the same sites whatever order the candidates are visited in.
+        if (value > best_value ||
+            (value == best_value && std::pair(v, c) < std::pair(best_vehicle, best_candidate))) {
+          best_value = value;
+          best_vehicle = v;
+          best_candidate = c;
+        }
+      }
+    }
+    const Kind& kind = kinds[best_vehicle];
+    const double r = radii_[kind.radius];
+    const double hull = scenario.sensors[best_vehicle].hull_radius;
+    const Eigen::Vector2d& start = starts[best_vehicle];
+    // Nothing feasible on the grid (too crowded): the vehicle stays where it starts (kArrival)
+    // or goes to the region's centre; the separation cannot be kept then.
+    Eigen::Vector2d site = best_candidate >= 0 ? candidates_[best_candidate]
+                           : arrival           ? start
+                                     : Eigen::Vector2d(0.5 * (region_.x_min + region_.x_max),
+                                                       0.5 * (region_.y_min + region_.y_max));
+
+    // Compass search on the exact per-step value, within the feasible set.
+    double value = ExactValue(kind.radius, site, FirstStep(kind, start, site));
+    if (best_candidate >= 0) {
+      double step = 0.5 * options_.grid_spacing;
+      int evaluations = 0;
+      const Eigen::Vector2d directions[4] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+      while (step >= options_.refine_tolerance && evaluations < kMaxRefineEvaluations) {
+        bool improved = false;
+        for (const Eigen::Vector2d& d : directions) {
+          const Eigen::Vector2d trial = site + step * d;
+          if (!feasible(trial, r, hull)) continue;
+          const double trial_value = ExactValue(kind.radius, trial, FirstStep(kind, start, trial));
+          ++evaluations;
+          if (trial_value > value) {
+            site = trial;
+            value = trial_value;
+            improved = true;
+            break;
+          }
+        }
+        if (!improved) step *= 0.5;
+      }
+    }
+
+    placement.sites.push_back(site);
+    placement.vehicles.push_back(arrival ? best_vehicle : -1);
+    placed_radii.push_back(r);
+    free[best_vehicle] = 0;
+    total += value;
+    placement.objective.push_back(total / steps_);
+    for (std::size_t c = 0; c < candidates_.size(); ++c) {
+      const double d = (candidates_[c] - site).norm();
+      clearance[c] = std::min(clearance[c], d - r);
+      in_range[c] = (round == 0 ? d <= range : in_range[c] || d <= range) ? 1 : 0;
+    }
+  }
+  return placement;
+}
+
+}  // namespace trackcover::planners

@@ -1,0 +1,130 @@
+#include "greedy/greedy_planner.hpp"
+
+#include <sstream>
+
+#include "sites/assignment.hpp"
+#include "sites/site_planner.hpp"
+#include "trackcover/planners/evaluation.hpp"
+
+namespace trackcover::planners {
+
+GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options)
+    : context_(context), options_(options) {
+  // The per-scenario tables are shared precomputation: built when the planner is made, so a
+  // Setup's time is its own placement only. The key names every option the tables depend on,
+  // exactly (threads only sets how they are built).
+  std::ostringstream key;
+  key << std::hexfloat << "greedy:" << static_cast<int>(options_.value) << ':'
+      << options_.grid_spacing << ':' << options_.comm_range << ':' << options_.refine_tolerance
+      << ':' << options_.control_weight;
+  precomputation_ = context_.Shared<GreedyPrecomputation>(key.str(), [&] {
+    return std::make_shared<const GreedyPrecomputation>(context_.WorldStepCoverage(),
+                                                        context_.scenario(), options_);
+  });
+}
+
+void GreedyPlanner::Setup(const sim::Scenario& scenario,
+                          std::span<const Eigen::VectorXd> initial_states) {
+  const int n = scenario.NumSensors();
+  std::vector<Eigen::Vector2d> starts;
+  for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
+  placement_ = precomputation_->Place(scenario, starts);
+
+  // kArrival keeps the vehicle each site was chosen for (its value assumed that vehicle's
+  // arrival); kHorizon sites belong to nobody and go by minimum total travel, as grid/random.
+  assigned_sites_.assign(n, Eigen::Vector2d::Zero());
+  if (options_.value == GreedyValue::kArrival) {
+    for (int j = 0; j < n; ++j) assigned_sites_[placement_.vehicles[j]] = placement_.sites[j];
+  } else {
+    const std::vector<int> site_of_vehicle = AssignSites(starts, placement_.sites);
+    for (int i = 0; i < n; ++i) assigned_sites_[i] = placement_.sites[site_of_vehicle[i]];
+  }
+
+  trackers_.clear();
+  planned_.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    const sim::DiscreteDynamics dynamics =
+        sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
+    SiteTracker tracker(dynamics, options_.control_weight);
+    tracker.SetSite(assigned_sites_[i]);
+    Eigen::VectorXd s = initial_states[i];
+    planned_[i].push_back(s.head<2>());
+    for (int k = 0; k < scenario.NumSteps(); ++k) {
+      s = dynamics.ad * s + dynamics.bd * tracker.Control(s);
+      planned_[i].push_back(s.head<2>());
+    }
+    trackers_.push_back(std::move(tracker));
+  }
+
+  std::vector<double> radii;
+  for (const sim::SensorSpec& sensor : scenario.sensors) radii.push_back(sensor.fov_radius);
+  report_ = {};
+  report_.iterations = n;  // one placement per site
+  report_.objective_history = placement_.objective;
+  report_.max_constraint_violation = MaxSeparationViolation(assigned_sites_, radii);
+}
+
+void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {
+  for (std::size_t i = 0; i < trackers_.size(); ++i) {
+    controls[i] = trackers_[i].Control(observation.vehicle_states[i]);
+  }
+}
+
+std::vector<Eigen::Vector2d> GreedyPlanner::PlannedPath(int vehicle) const {
+  return planned_.at(vehicle);
+}
+
+PlannerEntry GreedyPlannerEntry() {
+  PlannerEntry entry;
+  entry.name = "greedy";
+  entry.summary =
+      "incremental deployment (Howard et al. 2002): fixed sites placed one at a time to "
+      "maximise time-integrated coverage, reached under the dynamics";
+  entry.params = {
+      ControlWeightParam(),
+      {"value",
+       ParamType::kChoice,
+       "arrival",
+       std::nullopt,
+       std::nullopt,
+       {"arrival", "horizon"},
+       "arrival: each placement is a (vehicle, site) pair worth the coverage after that vehicle "
+       "can arrive, and the vehicle keeps it; horizon: the paper's greedy, sites worth their "
+       "coverage over all of (T0, Tf], assigned by minimum total travel"},
+      {"grid_spacing",
+       ParamType::kDouble,
+       "2.5",
+       0.5,
+       1000.0,
+       {},
+       "m, spacing of the candidate grid over the region (refined locally)"},
+      {"comm_range",
+       ParamType::kDouble,
+       "0",
+       0.0,
+       1e9,
+       {},
+       "m, each new site within this range of an already placed one (line of sight is free in "
+       "an empty region); 0: unlimited"},
+      {"refine_tolerance",
+       ParamType::kDouble,
+       "0.1",
+       1e-3,
+       100.0,
+       {},
+       "m, final step of the local compass search around the best candidate"}};
+  entry.make = [](const PlanningContext& context, const ParamValues& values) {
+    GreedyOptions options;
+    options.value =
+        values.Choice("value") == "horizon" ? GreedyValue::kHorizon : GreedyValue::kArrival;
+    options.grid_spacing = values.Double("grid_spacing");
+    options.comm_range = values.Double("comm_range");
+    options.refine_tolerance = values.Double("refine_tolerance");
+    options.control_weight = values.Double("control_weight");
+    options.threads = context.threads() > 0 ? context.threads() : 1;
+    return std::make_unique<GreedyPlanner>(context, options);
+  };
+  return entry;
+}
+
+}  // namespace trackcover::planners

@@ -1,0 +1,457 @@
+#include "optimal_control/control_problem.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <numeric>
+#include <stdexcept>
+
+namespace trackcover::planners {
+
+ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
+                               std::span<const Eigen::VectorXd> initial_states, int grid_steps,
+                               int first_step, int steps, double alpha, int separation_substeps)
+    : n_(scenario.NumSensors()),
+      steps_(steps),
+      substeps_(separation_substeps),
+      first_step_(first_step),
+      dt_((scenario.tf - scenario.t0) / grid_steps),
+      alpha_(alpha),
+      max_radius_(0.0),
+      initial_(initial_states.begin(), initial_states.end()) {
+  if (grid_steps < 1 || first_step < 0 || first_step + steps > grid_steps) {
+    throw std::invalid_argument("ControlProblem: steps beyond the coverage time grid");
+  }
+  if (separation_substeps < 1) {
+    throw std::invalid_argument("ControlProblem: separation_substeps must be at least 1");
+  }
+  // The multiplier keys' bit fields (resource limits keep real problems far inside them).
+  if (n_ > static_cast<int>(kPairMask) ||
+      static_cast<double>(steps) * separation_substeps >= std::ldexp(1.0, 64 - 2 * kPairBits)) {
+    throw std::invalid_argument("ControlProblem: too many sensors or separation times");
+  }
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    radii_.push_back(sensor.fov_radius);
+    fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
+    max_radius_ = std::max(max_radius_, sensor.fov_radius);
+    dynamics_.push_back(sensor.dynamics);
+  }
+  Discretise();
+  BuildRamps();
+}
+
+void ControlProblem::Discretise() {
+  discrete_.clear();
+  partial_.clear();
+  for (const sim::VehicleDynamics& dynamics : dynamics_) {
+    discrete_.push_back(sim::Discretize(dynamics, dt_));
+    std::vector<sim::DiscreteDynamics> partial;
+    for (int j = 0; j + 1 < substeps_; ++j) {
+      partial.push_back(sim::Discretize(dynamics, dt_ * (j + 1) / substeps_));
+    }
+    partial.push_back(discrete_.back());
+    partial_.push_back(std::move(partial));
+  }
+}
+
+void ControlProblem::BuildRamps() {
+  // Pairs that start too close part at half the rate the dynamics surely allow: the distance a
+  // vehicle covers in time t from rest is at least the smallest singular value of the position
+  // rows of B_d(t) (any unit direction fits the box).
+  const double fine_dt = dt_ / substeps_;
+  auto reach = [&](int i, double t) {
+    const sim::DiscreteDynamics d = sim::Discretize(dynamics_[i], t);
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff();
+  };
+  for (int i = 0; i < n_; ++i) {
+    for (int l = i + 1; l < n_; ++l) {
+      const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
+      const double full = radii_[i] + radii_[l];
+      if (start >= full) continue;
+      std::vector<double>& ramp = ramps_[static_cast<std::uint64_t>(i) * n_ + l];
+      for (int m = 0; m < steps_ * substeps_; ++m) {
+        const double t = (m + 1) * fine_dt;
+        const double required = start + 0.5 * (reach(i, t) + reach(l, t));
+        if (required >= full) break;
+        ramp.push_back(required);
+      }
+      ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
+    }
+  }
+}
+
+bool ControlProblem::CanCoarsen(int factor) const {
+  return factor > 1 && steps_ % factor == 0 && first_step_ % factor == 0;
+}
+
+ControlProblem ControlProblem::Coarsened(int factor) const {
+  if (!CanCoarsen(factor)) {
+    throw std::invalid_argument(
+        "ControlProblem::Coarsened: the factor must exceed 1 and divide the steps and the first "
+        "step");
+  }
+  ControlProblem coarse = *this;  // the same vehicles, starts and coverage fields
+  coarse.steps_ = steps_ / factor;
+  coarse.first_step_ = first_step_ / factor;
+  coarse.stride_ = stride_ * factor;
+  coarse.dt_ = dt_ * factor;
+  // The same separation times, so the same rows and the same ramps (copied, not rebuilt).
+  coarse.substeps_ = substeps_ * factor;
+  coarse.Discretise();
+  return coarse;
+}
+
+double ControlProblem::Required(int m, int i, int l) const {
+  const double full = radii_[i] + radii_[l];
+  if (m >= ramp_rows_) return full;
+  const auto it = ramps_.find(static_cast<std::uint64_t>(i) * n_ + l);
+  if (it == ramps_.end() || m >= static_cast<int>(it->second.size())) return full;
+  return it->second[m];
+}
+
+namespace {
+
+// One vehicle's positions at the separation times, with fixed-size matrices for the common
+// state sizes (the rollout and the costate run once per evaluation for every vehicle).
+template <int NX>
+void RolloutVehicle(const Eigen::VectorXd& start, const std::vector<sim::DiscreteDynamics>& partial,
+                    const ControlPlan& u, int i, int n, Eigen::Vector2d* fine) {
+  using State = Eigen::Matrix<double, NX, 1>;
+  using StateMatrix = Eigen::Matrix<double, NX, NX>;
+  using InputMatrix = Eigen::Matrix<double, NX, 2>;
+  const int h = static_cast<int>(partial.size());
+  std::vector<StateMatrix> ad;
+  std::vector<InputMatrix> bd;
+  for (const sim::DiscreteDynamics& d : partial) {
+    ad.emplace_back(d.ad);
+    bd.emplace_back(d.bd);
+  }
+  State s = start;
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (int j = 0; j + 1 < h; ++j) {
+      fine[(k * h + j) * n + i] = (ad[j] * s + bd[j] * u[k][i]).template head<2>();
+    }
+    s = ad[h - 1] * s + bd[h - 1] * u[k][i];
+    fine[(k * h + h - 1) * n + i] = s.template head<2>();
+  }
+}
+
+// The costate recursion of one vehicle (see Evaluate), fixed-size like RolloutVehicle.
+// g holds dPhi/ds_i at the separation times, row-major like the rollout.
+template <int NX>
+void CostateVehicle(const std::vector<sim::DiscreteDynamics>& partial, const ControlPlan& u, int i,
+                    int n, double control_weight, const std::vector<Eigen::Vector2d>& g,
+                    ControlPlan* grad, ControlPlan* costate_b) {
+  using State = Eigen::Matrix<double, NX, 1>;
+  using StateMatrix = Eigen::Matrix<double, NX, NX>;
+  using InputMatrix = Eigen::Matrix<double, NX, 2>;
+  const int h = static_cast<int>(partial.size());
+  const int nx = static_cast<int>(partial.back().ad.rows());
+  std::vector<StateMatrix> ad_t;
+  std::vector<InputMatrix> bd;
+  for (const sim::DiscreteDynamics& d : partial) {
+    ad_t.emplace_back(d.ad.transpose());
+    bd.emplace_back(d.bd);
+  }
+  State lambda = State::Zero(nx);
+  State inner_state = State::Zero(nx);  // interval k + 1's inner times, part of lambda_{k+1}
+  State position_gradient = State::Zero(nx);
+  for (int k = static_cast<int>(u.size()) - 1; k >= 0; --k) {
+    lambda = ad_t[h - 1] * lambda + inner_state;
+    lambda.template head<2>() += g[(k * h + h - 1) * n + i];
+    Eigen::Vector2d btl = bd[h - 1].transpose() * lambda;  // lambda_{k+1}, the paper's indexing
+    inner_state.setZero();
+    for (int j = 0; j + 1 < h; ++j) {
+      const Eigen::Vector2d& gj = g[(k * h + j) * n + i];
+      if (gj.isZero()) continue;
+      position_gradient.template head<2>() = gj;
+      inner_state += ad_t[j] * position_gradient;
+      btl += bd[j].transpose() * position_gradient;
+    }
+    if (costate_b) (*costate_b)[k][i] = btl;
+    if (grad) (*grad)[k][i] = btl - control_weight * u[k][i];
+  }
+}
+
+}  // namespace
+
+// The pairs of one separation-time row that carry a multiplier, as bits over i * n + l: the
+// near-pair sweep asks about each pair it finds, hundreds of times per row at n = 200, and a
+// bit costs less than a binary search over the row's multipliers.
+class RowPairMarks {
+ public:
+  using Multipliers = std::vector<std::pair<std::uint64_t, double>>;
+  explicit RowPairMarks(int n) : n_(static_cast<std::size_t>(n)), bits_((n_ * n_ + 63) / 64, 0) {}
+  // Marks the pairs of row m's multipliers, the range that starts at `first`, and returns its end.
+  Multipliers::const_iterator Mark(Multipliers::const_iterator first,
+                                   Multipliers::const_iterator last, int m) {
+    const auto end = std::partition_point(first, last, [&](const auto& entry) {
+      return entry.first < ControlProblem::Key(m + 1, 0, 0);
+    });
+    Set(first, end, true);
+    return end;
+  }
+  // Clears what Mark(first, ...) marked.
+  void Clear(Multipliers::const_iterator first, Multipliers::const_iterator end) {
+    Set(first, end, false);
+  }
+  bool Has(int i, int l) const {
+    const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
+    return (bits_[bit / 64] >> (bit % 64)) & 1u;
+  }
+
+ private:
+  void Set(Multipliers::const_iterator first, Multipliers::const_iterator end, bool on) {
+    for (auto it = first; it != end; ++it) {
+      const auto [m, i, l] = ControlProblem::Unkey(it->first);
+      const std::size_t bit = static_cast<std::size_t>(i) * n_ + l;
+      if (on) {
+        bits_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      } else {
+        bits_[bit / 64] &= ~(std::uint64_t{1} << (bit % 64));
+      }
+    }
+  }
+
+  std::size_t n_;
+  std::vector<std::uint64_t> bits_;
+};
+
+void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
+  fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
+  for (int i = 0; i < n_; ++i) {
+    switch (discrete_[i].ad.rows()) {
+      case 2:
+        RolloutVehicle<2>(initial_[i], partial_[i], u, i, n_, fine.data());
+        break;
+      case 4:
+        RolloutVehicle<4>(initial_[i], partial_[i], u, i, n_, fine.data());
+        break;
+      default:
+        RolloutVehicle<Eigen::Dynamic>(initial_[i], partial_[i], u, i, n_, fine.data());
+    }
+  }
+}
+
+sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
+  std::vector<Eigen::Vector2d> flat;
+  FlatRollout(u, flat);
+  sim::NetworkPositions fine(static_cast<std::size_t>(steps_) * substeps_);
+  for (std::size_t m = 0; m < fine.size(); ++m) {
+    fine[m].assign(flat.begin() + m * n_, flat.begin() + (m + 1) * n_);
+  }
+  return fine;
+}
+
+template <typename F>
+void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
+                                  F&& f) const {
+  // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
+  // The order of the previous row is nearly right for the next (vehicles move little per
+  // step), so insertion sort is about linear; the order is a strict total one, so the result
+  // does not depend on where it started.
+  std::vector<int>& order = sweep.order;
+  if (static_cast<int>(order.size()) != n_) {
+    order.resize(n_);
+    std::iota(order.begin(), order.end(), 0);
+  }
+  // The keys in the previous row's order, sorted along with it: the comparisons read them in
+  // sequence, not through `order`.
+  sweep.x.resize(n_);
+  sweep.y.resize(n_);
+  for (int a = 0; a < n_; ++a) sweep.x[a] = row[order[a]].x();
+  for (int a = 1; a < n_; ++a) {
+    const int moving = order[a];
+    const double key = sweep.x[a];
+    int b = a;
+    for (; b > 0 && (key < sweep.x[b - 1] || (key == sweep.x[b - 1] && moving < order[b - 1]));
+         --b) {
+      order[b] = order[b - 1];
+      sweep.x[b] = sweep.x[b - 1];
+    }
+    order[b] = moving;
+    sweep.x[b] = key;
+  }
+  for (int a = 0; a < n_; ++a) sweep.y[a] = row[order[a]].y();
+  const double reach_max = 2.0 * max_radius_ + slack;
+  const double reach2 = reach_max * reach_max;
+  std::vector<int>& close = sweep.close;
+  close.resize(n_);
+  int end = 0;
+  for (int a = 0; a < n_; ++a) {
+    const double xa = sweep.x[a];
+    const double ya = sweep.y[a];
+    // The window's end only moves right as a does (x is sorted).
+    end = std::max(end, a + 1);
+    while (end < n_ && sweep.x[end] - xa <= reach_max) ++end;
+    // Within the x window, the few within reach are gathered without a branch per pair: in a
+    // crowd most of the window fails on y, at random, which a branch would mispredict.
+    int count = 0;
+    for (int b = a + 1; b < end; ++b) {
+      const double dx = sweep.x[b] - xa;
+      const double dy = sweep.y[b] - ya;
+      close[count] = b;
+      count += dx * dx + dy * dy < reach2 ? 1 : 0;
+    }
+    for (int c = 0; c < count; ++c) {
+      const int b = close[c];
+      const double dx = sweep.x[b] - xa;
+      const double dy = sweep.y[b] - ya;
+      // (s_b - s_a)^2 is the pair's squared distance to the bit, whichever way round.
+      const double d2 = dx * dx + dy * dy;
+      const int i = std::min(order[a], order[b]);
+      const int l = std::max(order[a], order[b]);
+      // Required never exceeds r_i + r_l: most pairs are out of reach without looking it up.
+      const double full = radii_[i] + radii_[l] + slack;
+      if (d2 >= full * full) continue;
+      const double required = Required(m, i, l);
+      if (d2 >= (required + slack) * (required + slack)) continue;
+      f(i, l, d2, required);
+    }
+  }
+}
+
+double ControlProblem::MaxViolation(const ControlPlan& u) const {
+  std::vector<Eigen::Vector2d> fine;
+  FlatRollout(u, fine);
+  Sweep sweep;
+  double worst = 0.0;
+  for (int m = 0; m < steps_ * substeps_; ++m) {
+    ForNearPairs(m, &fine[m * n_], 0.0, sweep, [&](int, int, double d2, double required) {
+      worst = std::max(worst, required * required - d2);
+    });
+  }
+  return worst;
+}
+
+ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMultipliers& mult,
+                                      ControlPlan* grad, ControlPlan* costate_b) const {
+  std::vector<Eigen::Vector2d>& fine = scratch_positions_;
+  FlatRollout(u, fine);
+  auto at = [&](int m, int i) -> const Eigen::Vector2d& { return fine[m * n_ + i]; };
+  const int h = substeps_;
+  const int rows = steps_ * h;
+  const double inv_k = 1.0 / steps_;
+  const bool want_grad = grad || costate_b;
+  ProblemValue value;
+  // dPhi/ds_i at every separation time (row m = k h + j); the coverage terms sit on the rows
+  // j = h - 1, the interval ends t_{k+1}.
+  std::vector<Eigen::Vector2d>& g = scratch_gradient_;
+  g.clear();
+  if (want_grad) g.resize(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
+  // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin of
+  // touching, plus every pair that still carries a multiplier. Weighted like a coverage term.
+  auto add_pair = [&](int m, int i, int l, double required, double gamma) {
+    const Eigen::Vector2d apart = at(m, i) - at(m, l);
+    const double d = apart.norm();
+    const double gap = required + mult.margin - d;
+    const double active = std::max(0.0, gamma + mult.rho * gap);
+    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho * h);
+    if (want_grad && active > 0.0) {
+      // dpsi/dh = active, dh/ds_i = -(s_i - s_l) / d; sensors at one point part along a fixed
+      // direction per pair, so the push never vanishes.
+      const double angle = 2.399963229728653 * static_cast<double>(i * n_ + l);
+      const Eigen::Vector2d unit =
+          d > 1e-9 ? Eigen::Vector2d(apart / d) : Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      g[m * n_ + i] += (inv_k / h) * active * unit;
+      g[m * n_ + l] -= (inv_k / h) * active * unit;
+    }
+  };
+  const bool penalised = mult.rho > 0.0;
+  for (int k = 0; k < steps_; ++k) {
+    const int m = k * h + h - 1;
+    for (int i = 0; i < n_; ++i) {
+      // The next interval's look-up for this sensor, n look-ups ahead: the tables of a long
+      // horizon are far larger than the caches.
+      if (k + 1 < steps_) fields_[i]->Prefetch(FieldTime(k + 1), at(m + h, i));
+      Eigen::Vector2d dp;
+      value.coverage += Pd(k, i, at(m, i), want_grad ? &dp : nullptr);
+      if (want_grad) g[m * n_ + i] += inv_k * dp;
+      value.control_cost += alpha_ * u[k][i].squaredNorm();
+    }
+  }
+  // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
+  Sweep sweep;
+  RowPairMarks marks(penalised ? n_ : 0);
+  auto carried = mult.gamma.cbegin();
+  for (int m = 0; m < rows; ++m) {
+    const auto row_end = penalised ? marks.Mark(carried, mult.gamma.cend(), m) : carried;
+    ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, sweep,
+                 [&](int i, int l, double d2, double required) {
+                   value.max_violation = std::max(value.max_violation, required * required - d2);
+                   if (penalised && !marks.Has(i, l)) add_pair(m, i, l, required, 0.0);
+                 });
+    for (auto it = carried; it != row_end; ++it) {
+      const auto [row, i, l] = Unkey(it->first);
+      add_pair(row, i, l, Required(row, i, l), it->second);
+    }
+    marks.Clear(carried, row_end);
+    carried = row_end;
+  }
+  value.coverage *= inv_k;
+  value.control_cost *= inv_k;
+  value.penalty *= inv_k;
+  value.merit = value.coverage - value.control_cost - value.penalty;
+  if (!want_grad) return value;
+
+  // Costate, backward from Tf: lambda_K = C^T g_K, lambda_k = A_d^T lambda_{k+1} + C^T g_k, and
+  // dPhi/du_k = B_d^T lambda_{k+1} - (2 alpha / K) u_k. A separation time inside interval k,
+  // s = A_j s_k + B_j u_k, adds A_j^T C^T g to lambda_k and B_j^T C^T g to dPhi/du_k.
+  // Shaped in place: callers pass the same plans every iteration, and every entry is written.
+  const auto shape = [&](ControlPlan* plan) {
+    if (!plan) return;
+    plan->resize(steps_);
+    for (auto& row : *plan) row.resize(n_);
+  };
+  shape(grad);
+  shape(costate_b);
+  const double control_weight = 2.0 * alpha_ * inv_k;
+  for (int i = 0; i < n_; ++i) {
+    switch (discrete_[i].ad.rows()) {
+      case 2:
+        CostateVehicle<2>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+        break;
+      case 4:
+        CostateVehicle<4>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+        break;
+      default:
+        CostateVehicle<Eigen::Dynamic>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+    }
+  }
+  return value;
+}
+
+void ControlProblem::UpdateMultipliers(const ControlPlan& u, SeparationMultipliers& mult) const {
+  std::vector<Eigen::Vector2d> fine;
+  FlatRollout(u, fine);
+  auto gap = [&](int m, int i, int l) {
+    return Required(m, i, l) + mult.margin - (fine[m * n_ + i] - fine[m * n_ + l]).norm();
+  };
+  for (auto& [key, gamma] : mult.gamma) {
+    const auto [m, i, l] = Unkey(key);
+    gamma = std::max(0.0, gamma + mult.rho * gap(m, i, l));
+  }
+  // Pairs that come within the margin of touching join with their first-order multiplier.
+  std::vector<std::pair<std::uint64_t, double>> joining;
+  Sweep sweep;
+  RowPairMarks marks(n_);
+  auto carried = mult.gamma.cbegin();
+  for (int m = 0; m < steps_ * substeps_; ++m) {
+    const auto row_end = marks.Mark(carried, mult.gamma.cend(), m);
+    ForNearPairs(m, &fine[m * n_], mult.margin, sweep, [&](int i, int l, double, double) {
+      if (!marks.Has(i, l)) joining.emplace_back(Key(m, i, l), mult.rho * gap(m, i, l));
+    });
+    marks.Clear(carried, row_end);
+    carried = row_end;
+  }
+  std::sort(joining.begin(), joining.end());
+  std::vector<std::pair<std::uint64_t, double>> merged;
+  merged.reserve(mult.gamma.size() + joining.size());
+  std::merge(mult.gamma.begin(), mult.gamma.end(), joining.begin(), joining.end(),
+             std::back_inserter(merged));
+  std::erase_if(merged, [](const auto& entry) { return entry.second <= 0.0; });
+  mult.gamma = std::move(merged);
+}
+
+}  // namespace trackcover::planners

@@ -1,0 +1,85 @@
+#include "optimal_control/direct_planner.hpp"
+
+#include "optimal_control/direct_nlp.hpp"
+#include "optimal_control/optimal_control_planner.hpp"
+#include "trackcover/sim/resources.hpp"
+
+namespace trackcover::planners {
+namespace {
+
+void CheckDirectSize(const sim::Scenario& scenario, int steps) {
+  double variables = 0.0;
+  for (const sim::SensorSpec& s : scenario.sensors) {
+    variables += static_cast<double>(steps) * (s.dynamics.StateDim() + 2);
+  }
+  if (variables > sim::limits::kMaxDirectVariables) {
+    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+                             "the direct NLP would have " + sim::DescribeCount(variables) +
+                                 " variables (" + std::to_string(steps) + " steps x " +
+                                 std::to_string(scenario.NumSensors()) +
+                                 " vehicles x (states + 2 controls)), more than the limit of " +
+                                 sim::DescribeCount(sim::limits::kMaxDirectVariables) +
+                                 ": lower planner.params.steps, use fewer vehicles, or use vim");
+  }
+}
+
+}  // namespace
+
+PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
+  PlannerEntry entry;
+  entry.name = "direct";
+  entry.summary =
+      "direct method: states and controls transcribed at the same K points into an NLP with "
+      "exact first derivatives, solved by Ipopt (the paper's comparison for VIM)";
+  entry.params = OptimalControlParams(init_planners);
+  const auto shared_init =
+      std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  entry.params.push_back({"max_iterations",
+                          ParamType::kInt,
+                          "500",
+                          1.0,
+                          1e6,
+                          {},
+                          "Ipopt iterations per constraint-generation round"});
+  entry.params.push_back({"tolerance",
+                          ParamType::kDouble,
+                          "1e-6",
+                          1e-12,
+                          1.0,
+                          {},
+                          "Ipopt's convergence tolerance (tol)"});
+  entry.params.push_back(
+      {"max_seconds",
+       ParamType::kDouble,
+       "1e6",
+       1e-3,
+       1e9,
+       {},
+       "time budget over all constraint-generation rounds (Ipopt's max_cpu_time: the rest of it)"});
+  entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
+    CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
+  };
+  entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
+    OptimalControlPlanner::PlanSteps(context.scenario(), values);
+    DirectSettings settings;
+    settings.max_iterations = values.Int("max_iterations");
+    settings.tolerance = values.Double("tolerance");
+    settings.max_seconds = values.Double("max_seconds");
+    return std::make_unique<OptimalControlPlanner>(
+        "direct", context, values,
+        [settings](const ControlProblem& problem, ControlPlan initial) {
+          DirectResult r = SolveDirect(problem, initial, settings);
+          return OptimisedPlan{std::move(r.controls),
+                               r.iterations,
+                               r.converged,
+                               std::move(r.objective_history),
+                               {},
+                               {},
+                               {}};
+        },
+        shared_init);
+  };
+  return entry;
+}
+
+}  // namespace trackcover::planners

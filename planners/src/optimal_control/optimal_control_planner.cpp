@@ -1,0 +1,209 @@
+#include "optimal_control/optimal_control_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "trackcover/sim/world.hpp"
+
+namespace trackcover::planners {
+
+std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners) {
+  std::vector<std::string> init_choices;
+  for (const PlannerEntry& entry : init_planners) init_choices.push_back(entry.name);
+  init_choices.push_back("zero");
+  return {
+      {"steps",
+       ParamType::kInt,
+       "0",
+       0.0,
+       1e6,
+       {},
+       "K, control intervals over the horizon; must divide the world's steps (0: the largest "
+       "divisor of the world's steps not above 100)"},
+      {"alpha",
+       ParamType::kDouble,
+       "0.0001",
+       0.0,
+       1e6,
+       {},
+       "control weight alpha of eq. 17 (Phi = J - (1/K) sum alpha |u|^2)"},
+      {"init", ParamType::kChoice, init_choices.front(), std::nullopt, std::nullopt, init_choices,
+       "initial guess: the controls a baseline flies from the same starts, or u = 0"},
+      {"feedback_weight",
+       ParamType::kDouble,
+       "0.001",
+       1e-9,
+       1e6,
+       {},
+       "LQR control weight of the feedback that tracks the plan when contacts push a vehicle"},
+      {"replan_period",
+       ParamType::kDouble,
+       "0",
+       0.0,
+       1e9,
+       {},
+       "receding horizon: re-plan from the observed states every this many seconds (0: never)"},
+  };
+}
+
+int OptimalControlPlanner::PlanSteps(const sim::Scenario& scenario, const ParamValues& values) {
+  const int world_steps = scenario.NumSteps();
+  int steps = values.Int("steps");
+  if (steps == 0) {
+    steps = std::min(world_steps, 100);
+    while (world_steps % steps != 0) --steps;
+  }
+  if (world_steps % steps != 0) {
+    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+                             "steps = " + std::to_string(steps) + " must divide the world's " +
+                                 std::to_string(world_steps) +
+                                 " steps (each control is held for whole world steps)");
+  }
+  return steps;
+}
+
+OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningContext& context,
+                                             const ParamValues& values, PlanOptimiser optimiser,
+                                             InitialGuessPlanners init_planners)
+    : name_(std::move(name)),
+      context_(context),
+      optimiser_(std::move(optimiser)),
+      init_planners_(std::move(init_planners)),
+      alpha_(values.Double("alpha")),
+      init_(values.Choice("init")),
+      feedback_weight_(values.Double("feedback_weight")),
+      replan_period_(values.Double("replan_period")) {
+  plan_steps_ = PlanSteps(context.scenario(), values);
+  hold_ = context.scenario().NumSteps() / plan_steps_;
+  if (replan_period_ > 0.0) {
+    // Re-plan only on the planner grid, so the remaining horizon reuses its time marginals.
+    const int world =
+        std::max(1, static_cast<int>(std::lround(replan_period_ / context.scenario().time_step)));
+    replan_every_ = ((world + hold_ - 1) / hold_) * hold_;
+  }
+}
+
+std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
+  if (init_ == "zero") return nullptr;
+  for (const PlannerEntry& entry : *init_planners_) {
+    if (entry.name == init_) return entry.make(context_, ValidateParams(init_, entry.params, {}));
+  }
+  throw std::logic_error("initial-guess planner '" + init_ + "' was not handed in");
+}
+
+ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
+                                                std::span<const Eigen::VectorXd> initial_states,
+                                                sim::Planner* baseline) {
+  const int n = scenario.NumSensors();
+  ControlPlan plan(plan_steps_, std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
+  baseline_world_controls_.clear();
+  if (!baseline) return plan;
+  // Fly the baseline in the world from the same starts and hold its controls' block means.
+  std::vector<Eigen::Vector2d> starts;
+  for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
+  sim::World world(scenario, starts, {});
+  baseline->Setup(scenario, world.state().vehicle_states);
+  while (!world.Done()) {
+    const int k = world.state().step;
+    world.Step(*baseline);
+    baseline_world_controls_.push_back(world.state().last_controls);
+    for (int i = 0; i < n; ++i) plan[k / hold_][i] += world.state().last_controls[i] / hold_;
+  }
+  return plan;
+}
+
+double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
+                                             std::span<const Eigen::VectorXd> states, int from_step,
+                                             const ControlPlan& plan, int hold) const {
+  const sim::FastCoverage& coverage = context_.WorldStepCoverage();
+  const int world_steps = scenario.NumSteps();
+  double total = 0.0;
+  for (int i = 0; i < scenario.NumSensors(); ++i) {
+    const sim::DiscreteDynamics d =
+        sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
+    Eigen::VectorXd s = states[i];
+    for (int k = from_step; k < world_steps; ++k) {
+      s = d.ad * s + d.bd * plan[(k - from_step) / hold][i];
+      total += coverage.Pd(k, s.head<2>(), scenario.sensors[i].fov_radius);
+    }
+  }
+  return total / world_steps;
+}
+
+ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
+                                        std::span<const Eigen::VectorXd> states,
+                                        int first_plan_step, ControlPlan initial,
+                                        double* planned_j) {
+  const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
+                               plan_steps_ - first_plan_step, alpha_, hold_);
+  OptimisedPlan result = optimiser_(problem, initial);
+  report_.iterations += result.iterations;
+  report_.converged = result.converged;
+  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  append(report_.objective_history, result.objective_history);
+  append(report_.coverage_history, result.coverage_history);
+  append(report_.violation_history, result.violation_history);
+  append(report_.control_change_history, result.control_change_history);
+  const int from_step = first_plan_step * hold_;
+  const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
+  const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
+  // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
+  // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
+  // violation is what max_constraint_violation reports.
+  const bool keep_start = final_j < start_j;
+  if (planned_j) *planned_j = keep_start ? start_j : final_j;
+  ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
+  report_.max_constraint_violation = problem.MaxViolation(flown);
+  return flown;
+}
+
+void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
+                                  std::span<const Eigen::VectorXd> initial_states) {
+  // Shared precomputation first, so plan_seconds is the planner's own time only.
+  context_.UniformTimeCoverage(plan_steps_);
+  context_.WorldStepCoverage();
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    context_.CoverageField(plan_steps_, sensor.fov_radius);
+  }
+  const std::unique_ptr<sim::Planner> baseline = MakeBaseline();
+  const auto own = std::chrono::steady_clock::now();
+  scenario_ = scenario;
+  report_ = {};
+  double planned_j = 0.0;
+  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline.get()),
+               &planned_j);
+  tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
+  // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
+  // baseline's own world-step controls are the start VIM must not end below.
+  if (!baseline_world_controls_.empty() &&
+      WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
+    tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+  }
+  report_.plan_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
+}
+
+void OptimalControlPlanner::Act(const sim::Observation& observation,
+                                std::span<Eigen::Vector2d> controls) {
+  const int k = observation.step;
+  if (replan_every_ > 0 && k > 0 && k % replan_every_ == 0) {
+    const int first = k / hold_;
+    ControlPlan tail(plan_.begin() + first, plan_.end());
+    const ControlPlan replanned =
+        Plan(scenario_, observation.vehicle_states, first, std::move(tail));
+    std::copy(replanned.begin(), replanned.end(), plan_.begin() + first);
+    tracker_.Replace(k, observation.vehicle_states, replanned);
+  }
+  for (std::size_t i = 0; i < controls.size(); ++i) {
+    controls[i] = tracker_.Control(k, static_cast<int>(i), observation.vehicle_states[i]);
+  }
+}
+
+std::vector<Eigen::Vector2d> OptimalControlPlanner::PlannedPath(int vehicle) const {
+  return tracker_.PlannedPath(vehicle);
+}
+
+}  // namespace trackcover::planners

@@ -1,0 +1,86 @@
+#pragma once
+// What the open-loop optimal-control planners (vim, direct) share: the planner time grid, the
+// initial guess from a baseline's flown controls, the acceptance check against the start, and
+// flying the plan in the closed loop through PlanTracker (with optional re-planning).
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "optimal_control/control_problem.hpp"
+#include "optimal_control/plan_tracker.hpp"
+#include "trackcover/planners/context.hpp"
+#include "trackcover/planners/params.hpp"
+#include "trackcover/planners/planner_entry.hpp"
+#include "trackcover/sim/planner.hpp"
+
+namespace trackcover::planners {
+
+struct OptimisedPlan {
+  ControlPlan controls;
+  int iterations = 0;
+  bool converged = false;
+  std::vector<double> objective_history;
+  std::vector<double> coverage_history;  // the three below may be empty
+  std::vector<double> violation_history;
+  std::vector<double> control_change_history;
+};
+
+// The planners whose flown controls may start the optimisation (the `init` choices besides
+// zero), handed in by whoever registers the planner: planners never look up the registry.
+using InitialGuessPlanners = std::shared_ptr<const std::vector<PlannerEntry>>;
+
+// Solves the problem from an initial guess.
+using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
+
+class OptimalControlPlanner : public sim::Planner {
+ public:
+  // Reads the shared parameters declared by OptimalControlParams().
+  OptimalControlPlanner(std::string name, const PlanningContext& context, const ParamValues& values,
+                        PlanOptimiser optimiser, InitialGuessPlanners init_planners);
+  // The planner-grid K for these parameters; throws ScenarioError for an unusable choice.
+  // Factories call it before constructing, so a bad parameter fails early.
+  static int PlanSteps(const sim::Scenario& scenario, const ParamValues& values);
+  std::string Name() const override { return name_; }
+  void Setup(const sim::Scenario& scenario,
+             std::span<const Eigen::VectorXd> initial_states) override;
+  void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
+  std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
+  sim::PlanReport Report() const override { return report_; }
+
+ private:
+  // The `init` baseline (nullptr for zero), made before Setup's clock starts: making it builds
+  // its shared per-scenario tables (greedy's candidate columns), which are precomputation.
+  std::unique_ptr<sim::Planner> MakeBaseline() const;
+  // Flies `baseline` from the starts; keeps its world-step controls in baseline_world_controls_.
+  ControlPlan InitialGuess(const sim::Scenario& scenario,
+                           std::span<const Eigen::VectorXd> initial_states, sim::Planner* baseline);
+  // J of a plan flown without contacts, at the world's steps from `from_step` to K.
+  double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
+                        int from_step, const ControlPlan& plan, int hold) const;
+  // The better of `initial` and the optimiser's plan by WorldObjective; its J in *planned_j.
+  ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
+                   int first_plan_step, ControlPlan initial, double* planned_j = nullptr);
+
+  std::string name_;
+  const PlanningContext& context_;
+  PlanOptimiser optimiser_;
+  InitialGuessPlanners init_planners_;
+  int plan_steps_ = 0;
+  int hold_ = 1;
+  double alpha_ = 0.0;
+  std::string init_;
+  double feedback_weight_ = 1e-3;
+  double replan_period_ = 0.0;
+  int replan_every_ = 0;  // world steps; 0 = never
+  sim::Scenario scenario_;
+  ControlPlan plan_;                     // the whole horizon, planner grid
+  ControlPlan baseline_world_controls_;  // the initial guess's baseline, world steps
+  PlanTracker tracker_;
+  sim::PlanReport report_;
+};
+
+// steps, alpha, init (the names of `init_planners`, in order, then zero), feedback_weight,
+// replan_period.
+std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners);
+
+}  // namespace trackcover::planners

@@ -1,0 +1,344 @@
+#include "optimal_control/vim_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <stop_token>
+#include <thread>
+#include <tuple>
+
+#include "optimal_control/box_quasi_newton.hpp"
+
+namespace trackcover::planners {
+namespace {
+
+Eigen::VectorXd Flatten(const ControlPlan& u) {
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  Eigen::VectorXd x(static_cast<Eigen::Index>(2 * n * u.size()));
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      x.segment<2>(static_cast<Eigen::Index>(2 * (k * n + i))) = u[k][i];
+  }
+  return x;
+}
+
+void Unflatten(const Eigen::VectorXd& x, ControlPlan& u) {
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      u[k][i] = x.segment<2>(static_cast<Eigen::Index>(2 * (k * n + i)));
+  }
+}
+
+double Dot(const ControlPlan& a, const ControlPlan& b) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    for (std::size_t i = 0; i < a[k].size(); ++i) sum += a[k][i].dot(b[k][i]);
+  }
+  return sum;
+}
+
+// The Hamiltonian's maximiser over the box, per step and vehicle (eq. 23).
+ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int steps) {
+  ControlPlan target = costate_b;
+  for (auto& row : target) {
+    for (Eigen::Vector2d& u : row) {
+      if (alpha > 0.0) {
+        u = (u * (steps / (2.0 * alpha))).cwiseMax(-1.0).cwiseMin(1.0);
+      } else {
+        u = u.unaryExpr([](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); });
+      }
+    }
+  }
+  return target;
+}
+
+// Thrown inside a run whose result is no longer wanted (RunVimOneLevel's speculative restart);
+// caught in this file, by the thread that runs it.
+struct RunStopped {};
+
+void ThrowIfStopped(const std::stop_token& stop) {
+  if (stop.stop_requested()) throw RunStopped{};
+}
+
+void Record(VimResult& result, const ProblemValue& value, double control_change = 0.0) {
+  result.merit_history.push_back(value.merit);
+  result.coverage_history.push_back(value.coverage);
+  result.violation_history.push_back(value.max_violation);
+  result.control_change_history.push_back(control_change);
+}
+
+// One round at fixed multipliers: the relaxed eq. 23 iteration. Returns whether it converged.
+bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                      const VimSettings& settings, ControlPlan& u, VimResult& result,
+                      const std::stop_token& stop) {
+  const int steps = problem.NumSteps();
+  ControlPlan grad, costate_b;
+  ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
+  ++result.evaluations;
+  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+    ControlPlan direction = HamiltonianMaximiser(costate_b, problem.Alpha(), steps);
+    double max_step = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      for (std::size_t i = 0; i < u[k].size(); ++i) {
+        direction[k][i] -= u[k][i];
+        max_step = std::max(max_step, direction[k][i].cwiseAbs().maxCoeff());
+      }
+    }
+    // u* maximises the concave Hamiltonian, so u* - u is an ascent direction; the slope is the
+    // Hamiltonian gap, zero exactly at a point that meets the conditions with the bounds.
+    const double slope = Dot(grad, direction);
+    if (slope <= 1e-12 * std::max(std::abs(value.merit), 1e-300) || max_step == 0.0) return true;
+    double beta = 1.0;
+    ControlPlan candidate = u;
+    ProblemValue candidate_value;
+    bool accepted = false;
+    for (; beta >= 1e-7; beta *= 0.5) {
+      ThrowIfStopped(stop);
+      for (int k = 0; k < steps; ++k) {
+        for (std::size_t i = 0; i < u[k].size(); ++i) {
+          candidate[k][i] = u[k][i] + beta * direction[k][i];
+        }
+      }
+      candidate_value = problem.Evaluate(candidate, multipliers, &grad, &costate_b);
+      ++result.evaluations;
+      if (candidate_value.merit >= value.merit + 1e-4 * beta * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) return true;  // no ascent left at this resolution: a stationary point
+    const double merit_change =
+        std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-300);
+    u = std::move(candidate);
+    value = candidate_value;
+    ++result.iterations;
+    Record(result, value, beta * max_step);
+    if (merit_change < settings.tolerance_merit && beta * max_step < settings.tolerance_control) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// One round at fixed multipliers: projected L-BFGS on -Phi with the costate gradient.
+bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                      const VimSettings& settings, ControlPlan& u, VimResult& result,
+                      const std::stop_token& stop) {
+  ControlPlan grad;
+  ProblemValue last;  // of the latest evaluation: the accepted point when on_iteration runs
+  const BoxObjective negative_merit = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    ThrowIfStopped(stop);
+    Unflatten(x, u);
+    last = problem.Evaluate(u, multipliers, g ? &grad : nullptr);
+    if (g) *g = -Flatten(grad);
+    return -last.merit;
+  };
+  BoxQuasiNewtonSettings qn;
+  qn.max_iterations = settings.max_iterations;
+  qn.tolerance_f = settings.tolerance_merit;
+  qn.tolerance_step = settings.tolerance_control;
+  qn.on_iteration = [&](double change) { Record(result, last, change); };
+  const BoxQuasiNewtonResult solved = MinimiseOnBox(negative_merit, Flatten(u), -1.0, 1.0, qn);
+  Unflatten(solved.x, u);
+  result.iterations += solved.iterations;
+  result.evaluations += solved.evaluations;
+  return solved.converged;
+}
+
+// RunVimOnce, stopped (by RunStopped) between evaluations once `stop` is requested.
+VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
+                          const VimSettings& settings, double give_up_below,
+                          const SeparationMultipliers* start_multipliers,
+                          const std::stop_token& stop) {
+  VimResult result;
+  SeparationMultipliers multipliers;
+  multipliers.rho = settings.initial_rho;
+  multipliers.margin = settings.margin;
+  if (start_multipliers) multipliers = *start_multipliers;
+  ControlPlan u = std::move(initial);
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = v.cwiseMax(-1.0).cwiseMin(1.0);
+  }
+  ProblemValue value = problem.Evaluate(u, multipliers);
+  Record(result, value);
+  double previous_violation = -1.0;
+  for (int round = 0; round < settings.max_rounds; ++round) {
+    result.round_starts.push_back(static_cast<int>(result.merit_history.size()) - 1);
+    ++result.rounds;
+    VimSettings rs = settings;
+    if (round > 0) rs.max_iterations = settings.round_iterations;
+    const bool round_converged = settings.update == VimUpdate::kHamiltonian
+                                     ? HamiltonianRound(problem, multipliers, rs, u, result, stop)
+                                     : QuasiNewtonRound(problem, multipliers, rs, u, result, stop);
+    value = problem.Evaluate(u, multipliers);
+    if (round == 0) result.first_round_coverage = value.coverage;
+    result.converged = round_converged && value.max_violation <= settings.max_violation;
+    if (value.max_violation <= settings.max_violation) break;
+    if (round > 0 && value.coverage < give_up_below) break;
+    // Separation still violated: move the multipliers, and raise the weight if progress is slow.
+    if (previous_violation < 0.0 || value.max_violation > 0.25 * previous_violation) {
+      multipliers.rho *= 10.0;
+    }
+    previous_violation = value.max_violation;
+    problem.UpdateMultipliers(u, multipliers);
+    value = problem.Evaluate(u, multipliers);
+    Record(result, value);
+  }
+  result.controls = std::move(u);
+  result.value = value;
+  result.multipliers = std::move(multipliers);
+  return result;
+}
+
+// A run on a thread of its own, from the start, for a result that may not be wanted: dropping
+// the object stops the run at its next evaluation and joins the thread.
+class BackgroundRun {
+ public:
+  BackgroundRun(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings)
+      : problem_(problem),
+        thread_(
+            [this, initial = std::move(initial), settings](const std::stop_token& stop) mutable {
+              try {
+                result_ = RunVimStoppable(problem_, std::move(initial), settings,
+                                          -std::numeric_limits<double>::infinity(), nullptr, stop);
+              } catch (const RunStopped&) {
+              } catch (...) {
+                error_ = std::current_exception();
+              }
+            }) {}
+  VimResult Get() {
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+    return std::move(*result_);
+  }
+
+ private:
+  ControlProblem problem_;  // a copy with its own Evaluate buffers; the fields are shared
+  std::optional<VimResult> result_;
+  std::exception_ptr error_;
+  std::jthread thread_;  // last: it starts after, and is stopped and joined before, the rest
+};
+
+}  // namespace
+
+VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
+                     const VimSettings& settings, double give_up_below,
+                     const SeparationMultipliers* start_multipliers) {
+  return RunVimStoppable(problem, std::move(initial), settings, give_up_below, start_multipliers,
+                         std::stop_token{});
+}
+
+bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
+                double max_violation) {
+  const auto rank = [&](const ProblemValue& v) {
+    const bool separated = v.max_violation <= max_violation;
+    const bool no_worse = v.coverage >= start.coverage &&
+                          v.max_violation <= std::max(start.max_violation, max_violation);
+    return std::tuple(no_worse, separated, v.coverage);
+  };
+  return rank(run) > rank(other);
+}
+
+namespace {
+
+// The account of `before` then `after` (histories one after the other, counts summed) on the
+// plan and value of `kept`, one of the two.
+VimResult Joined(const VimResult& before, const VimResult& after, const VimResult& kept) {
+  VimResult joined = kept;
+  joined.iterations = before.iterations + after.iterations;
+  joined.rounds = before.rounds + after.rounds;
+  joined.evaluations = before.evaluations + after.evaluations;
+  joined.restarted = before.restarted || after.restarted;
+  const auto join = [](std::vector<double> first, const std::vector<double>& second) {
+    first.insert(first.end(), second.begin(), second.end());
+    return first;
+  };
+  joined.merit_history = join(before.merit_history, after.merit_history);
+  joined.coverage_history = join(before.coverage_history, after.coverage_history);
+  joined.violation_history = join(before.violation_history, after.violation_history);
+  joined.control_change_history = join(before.control_change_history, after.control_change_history);
+  joined.round_starts = before.round_starts;
+  for (const int round_start : after.round_starts) {
+    joined.round_starts.push_back(round_start + static_cast<int>(before.merit_history.size()));
+  }
+  return joined;
+}
+
+// RunVimOnce, and the restart described at VimSettings::restart_rho, on one time grid.
+VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
+                         const VimSettings& settings) {
+  const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
+  VimSettings apart = settings;
+  apart.initial_rho = settings.restart_rho;
+  // On two threads the restart runs beside the first run from the outset, and is dropped when
+  // that run does not call for it: the same plan as on one thread, in the longer run's time.
+  std::optional<BackgroundRun> speculative;
+  if (settings.restart_rho > 0.0 && settings.threads > 1)
+    speculative.emplace(problem, initial, apart);
+  VimResult result = RunVimOnce(
+      problem, initial, settings,
+      settings.restart_rho > 0.0 ? start.coverage : -std::numeric_limits<double>::infinity());
+  const bool separated = result.value.max_violation <= settings.max_violation;
+  const bool kept_coverage =
+      result.value.coverage >= (1.0 - settings.restart_loss) * result.first_round_coverage;
+  if (settings.restart_rho <= 0.0 ||
+      (separated && result.value.coverage >= start.coverage && kept_coverage)) {
+    return result;
+  }
+  // Coverage first stacked the sensors where parting them costs more than it won (many sensors
+  // for the belief's mass), or parting them threw them off the mass: start again with the
+  // sensors kept apart from the first iteration.
+  const VimResult restarted =
+      speculative ? speculative->Get() : RunVimOnce(problem, std::move(initial), apart);
+  const bool take_restart =
+      RanksAbove(restarted.value, result.value, start, settings.max_violation);
+  VimResult joined = Joined(result, restarted, take_restart ? restarted : result);
+  joined.restarted = true;
+  return joined;
+}
+
+}  // namespace
+
+VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+  const int steps = problem.NumSteps();
+  const int factor = settings.coarse_steps > 0 && steps % settings.coarse_steps == 0
+                         ? steps / settings.coarse_steps
+                         : 1;
+  if (!problem.CanCoarsen(factor)) return RunVimOneLevel(problem, std::move(initial), settings);
+  const ControlProblem coarse = problem.Coarsened(factor);
+  const int n = problem.NumVehicles();
+  // The start's block means, the coarse solution, then each of its controls held `factor` times.
+  ControlPlan coarse_initial(coarse.NumSteps(), std::vector<Eigen::Vector2d>(n));
+  for (int c = 0; c < coarse.NumSteps(); ++c) {
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (int k = c * factor; k < (c + 1) * factor; ++k) sum += initial[k][i] / factor;
+      coarse_initial[c][i] = sum;
+    }
+  }
+  const VimResult coarse_result = RunVimOneLevel(coarse, std::move(coarse_initial), settings);
+  ControlPlan held(steps);
+  for (int k = 0; k < steps; ++k) held[k] = coarse_result.controls[k / factor];
+  // Same separation rows in both problems: the multipliers carry over as they are.
+  // The refinement's first round costs n K per iteration: a fixed budget gives every size about
+  // the same time, and small networks, whose iterations are cheap, more of them.
+  VimSettings refine = settings;
+  refine.max_iterations = static_cast<int>(
+      std::clamp(settings.refine_budget / (static_cast<double>(n) * steps), 1.0, 1e6));
+  VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),
+                                 &coarse_result.multipliers);
+  // A refinement that ends below the held coarse plan (in J, or in separation) gives it back.
+  VimResult held_result;
+  held_result.controls = std::move(held);
+  held_result.value = problem.Evaluate(held_result.controls, SeparationMultipliers{});
+  held_result.converged = coarse_result.converged;
+  const bool keep_refined =
+      !RanksAbove(held_result.value, refined.value, held_result.value, settings.max_violation);
+  VimResult joined = Joined(coarse_result, refined, keep_refined ? refined : held_result);
+  joined.levels = 2;
+  return joined;
+}
+
+}  // namespace trackcover::planners

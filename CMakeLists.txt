@@ -9,11 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The libraries are linked into the Python extension module (a shared object) too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(TRACKCOVER_WERROR "Treat warnings as errors (CI)" OFF)
 option(TRACKCOVER_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRACKCOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(TRACKCOVER_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TRACKCOVER_BUILD_PYTHON "Build the trackcover Python package (pybind11)" ON)
 option(TRACKCOVER_FUZZ "Build only the libFuzzer targets and what they link (clang)" OFF)
 
 # Whole-program instrumentation: a library left uninstrumented hides its bugs from ASan, and
@@ -60,6 +63,10 @@ add_subdirectory(render)
 add_subdirectory(planners)
 add_subdirectory(eval)
 add_subdirectory(tools)
+if(TRACKCOVER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 
 if(TRACKCOVER_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

@@ -13,11 +13,12 @@ add_library(trackcover_eval
   src/run.cpp
   src/outputs.cpp
   src/plots.cpp
+  src/plan_report.cpp
 )
-target_include_directories(trackcover_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(trackcover_eval PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>$<INSTALL_INTERFACE:include>
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(trackcover_eval PUBLIC trackcover::planners trackcover::sim
-                                      PRIVATE Threads::Threads trackcover_warnings)
+                                      PRIVATE Threads::Threads $<BUILD_INTERFACE:trackcover_warnings>)
 add_library(trackcover::eval ALIAS trackcover_eval)
 
 # Monte-Carlo across processes (mpi_transport.hpp): built when Open MPI is present; a program

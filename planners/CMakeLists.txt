@@ -23,10 +23,10 @@ add_library(trackcover_planners
   src/optimal_control/direct_nlp.cpp
   src/optimal_control/direct_planner.cpp
 )
-target_include_directories(trackcover_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(trackcover_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>$<INSTALL_INTERFACE:include>
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 target_link_libraries(trackcover_planners PUBLIC trackcover::sim PRIVATE PkgConfig::IPOPT Threads::Threads
-                                                                         trackcover_warnings)
+                                                                         $<BUILD_INTERFACE:trackcover_warnings>)
 add_library(trackcover::planners ALIAS trackcover_planners)

@@ -9,6 +9,7 @@ find_package(Freetype REQUIRED)
 add_library(trackcover_render
   src/color.cpp
   src/density_grid.cpp
+  src/heatmap.cpp
   src/scene.cpp
   src/plot_axes.cpp
   src/frame_state.cpp
@@ -23,9 +24,9 @@ add_library(trackcover_render
   src/video_encoder.cpp
   src/allocator_tuning.cpp
 )
-target_include_directories(trackcover_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(trackcover_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>$<INSTALL_INTERFACE:include>
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(trackcover_render PUBLIC trackcover::sim
                                         PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype
-                                                Threads::Threads trackcover_warnings)
+                                                Threads::Threads $<BUILD_INTERFACE:trackcover_warnings>)
 add_library(trackcover::render ALIAS trackcover_render)

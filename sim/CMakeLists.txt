@@ -28,10 +28,10 @@ add_library(trackcover_sim
   src/coverage/spline.cpp
   src/coverage/stencil.cpp
 )
-target_include_directories(trackcover_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(trackcover_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>$<INSTALL_INTERFACE:include>
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(trackcover_sim PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp
-                                     trackcover_warnings)
+                                     $<BUILD_INTERFACE:trackcover_warnings>)
 # FastCoverage precomputes time marginals on worker threads.
 target_link_libraries(trackcover_sim PRIVATE Threads::Threads)
 add_library(trackcover::sim ALIAS trackcover_sim)

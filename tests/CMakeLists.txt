@@ -112,3 +112,23 @@ catch_discover_tests(test_montecarlo)
 add_test(NAME layout.includes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py
                  ${PROJECT_SOURCE_DIR})
+
+# The Python package (python/): pytest against the CLI's own numbers. Not in sanitized builds:
+# an instrumented extension module cannot load into an uninstrumented python3.
+if(TRACKCOVER_BUILD_PYTHON AND NOT TRACKCOVER_SANITIZE)
+  add_test(NAME python.pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${TRACKCOVER_PYTHON_DIR};TRACKCOVER_SOURCE_DIR=${PROJECT_SOURCE_DIR};TRACKCOVER_BIN=$<TARGET_FILE:trackcover>"
+    TIMEOUT 600)
+endif()
+
+# `cmake --install` and an out-of-tree project against the installed package
+# (examples/custom_planner). Not in sanitized builds: the example is built without sanitizers.
+if(NOT TRACKCOVER_SANITIZE)
+  add_test(NAME install.custom_planner
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_planner.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/custom_planner)
+  set_tests_properties(install.custom_planner PROPERTIES TIMEOUT 900)
+endif()

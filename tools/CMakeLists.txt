@@ -18,7 +18,6 @@ add_executable(trackcover
   cmd_plan.cpp
   render_cli.cpp
   staged_directory.cpp
-  heatmap.cpp
   cmd_figure.cpp
   cmd_coverage.cpp
 )

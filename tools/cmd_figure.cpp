@@ -6,13 +6,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "heatmap.hpp"
 #include "progress.hpp"
 #include "render_cli.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/render/allocator_tuning.hpp"
 #include "trackcover/render/figure_scenes.hpp"
 #include "trackcover/render/frame_timing.hpp"
+#include "trackcover/render/heatmap.hpp"
 #include "trackcover/render/offscreen_renderer.hpp"
 #include "trackcover/render/png_writer.hpp"
 #include "trackcover/sim/mission.hpp"
@@ -46,7 +46,7 @@ void RunCommand(const FigureOptions& options) {
 
   // Fig. 4/5: four instants; the pdf of each, no planned paths (the trails are the point),
   // the sensor of controls.png ringed.
-  const Heatmap heatmap(context.Coverage());
+  const render::Heatmap heatmap(context.Coverage());
   std::vector<render::FrameState> panels;
   std::string instants = "panel,step,time\n";
   for (double q : {0.25, 0.5, 0.75, 1.0}) {

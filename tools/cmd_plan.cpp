@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "trackcover/eval/plan_report.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/output_files.hpp"
@@ -41,27 +42,7 @@ void RunCommand(const PlanOptions& options) {
 
   // Every file is built before any is written, so a non-finite value writes nothing.
   const std::string plan_json = sim::BuildOutput(out / "plan.json", [&] {
-    sim::JsonObject json;
-    json.Add("scenario", scenario.name)
-        .Add("planner", scenario.planner.name)
-        .Add("seed", static_cast<unsigned long long>(scenario.seed))
-        .Add("n", scenario.NumSensors())
-        .Add("K", scenario.NumSteps())
-        .Add("objective", flown.objective)
-        .Add("iterations", flown.report.iterations)
-        .Add("converged", flown.report.converged)
-        .Add("max_constraint_violation", flown.report.max_constraint_violation)
-        .Add("flown_max_separation_violation", flown.max_separation_violation)
-        .Add("contact_events", flown.contact_events)
-        .Add("objective_history", flown.report.objective_history)
-        .Add("coverage_history", flown.report.coverage_history)
-        .Add("violation_history", flown.report.violation_history)
-        .Add("control_change_history", flown.report.control_change_history)
-        .Add("wall_seconds",
-             flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
-        .Add("precompute_seconds", context.PrecomputeSeconds())
-        .Add("total_seconds", wall);
-    return json.Text();
+    return eval::PlanJson(scenario, flown, context.PrecomputeSeconds(), wall);
   });
   const std::string positions = sim::BuildOutput(out / "trajectories.csv", [&] {
     return sim::PerStepTableCsv("step,time,vehicle,x,y", flown.times, flown.positions);

@@ -4,10 +4,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "heatmap.hpp"
 #include "progress.hpp"
 #include "render_cli.hpp"
 #include "trackcover/planners/registry.hpp"
+#include "trackcover/render/heatmap.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/mission_io.hpp"
 
@@ -40,7 +40,7 @@ void RunCommand(const RunOptions& options) {
                                   : "none",
       record.wall_seconds, out.c_str());
   if (options.video.Wanted()) {
-    const Heatmap heatmap(context.Coverage());
+    const render::Heatmap heatmap(context.Coverage());
     RenderMissionVideo(scenario, record, *planner, options.video,
                        [&heatmap](double t) { return heatmap.At(t); });
     if (!options.video.video.empty()) std::printf("video -> %s\n", options.video.video.c_str());

@@ -43,6 +43,16 @@ release_build() {
     -DTRACKCOVER_WERROR="$werror" >/dev/null
   phase "building build/ with $jobs jobs"
   cmake --build build -j "$jobs"
+  link_python_package
+}
+
+# `import trackcover` from any folder: a .pth file in Debian's python3 site directory names
+# build/python, where the build puts the package (python/CMakeLists.txt).
+link_python_package() {
+  local site
+  site=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
+  mkdir -p "$site"
+  echo "$root/build/python" > "$site/trackcover.pth"
 }
 
 # The whole ctest suite again, every target built with ASan + UBSan; any report fails its test.
@@ -52,7 +62,7 @@ asan_tests() {
   phase "configuring build-asan/ (AddressSanitizer + UndefinedBehaviorSanitizer)"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DCMAKE_UNITY_BUILD=ON -DTRACKCOVER_SANITIZE=ON -DTRACKCOVER_BUILD_BENCHMARKS=OFF \
-    -DTRACKCOVER_WERROR="$werror" >/dev/null
+    -DTRACKCOVER_BUILD_PYTHON=OFF -DTRACKCOVER_WERROR="$werror" >/dev/null
   phase "building build-asan/ with $jobs jobs"
   cmake --build build-asan -j "$jobs"
   phase "test suite under ASan + UBSan"

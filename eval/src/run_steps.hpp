@@ -14,9 +14,6 @@ namespace trackcover::eval {
 
 std::vector<std::string> SplitCommas(const std::string& text);
 
-// Refuses (sim::InputError) a run that would need more time or memory than sim::limits allow.
-void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& header, int threads);
-
 inline constexpr const char* kJournalFile = "journal.tcmj";
 
 // Rank 0's folder: the journal open for appending, and which conditions are left to do.

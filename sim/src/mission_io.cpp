@@ -41,6 +41,25 @@ const std::vector<std::string>& MissionOutputFiles() {
   return kFiles;
 }
 
+std::string MissionSummaryJson(const Scenario& scenario, const MissionRecord& record) {
+  JsonObject summary;
+  summary.Add("scenario", scenario.name)
+      .Add("planner", record.planner)
+      .Add("seed", static_cast<unsigned long long>(record.seed))
+      .Add("sensors", scenario.NumSensors())
+      .Add("targets", static_cast<int>(record.targets.size()))
+      .Add("steps", static_cast<int>(record.controls.size()))
+      .Add("time_step", scenario.time_step)
+      .Add("first_detection_time", record.first_detection_time)
+      .Add("detection_events", static_cast<int>(record.detections.size()))
+      .Add("contact_events", static_cast<int>(record.contacts.size()))
+      .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
+      .Add("clamped_controls", record.clamped_controls)
+      .Add("setup_seconds", record.setup_seconds)
+      .Add("wall_seconds", record.wall_seconds);
+  return summary.Text();
+}
+
 void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scenario,
                          const MissionRecord& record) {
   // Render every file before writing any, so a formatting failure writes nothing.
@@ -56,24 +75,8 @@ void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scena
       BuildOutput(dir / "detections.csv", [&] { return DetectionsCsv(record); });
   const std::string contacts =
       BuildOutput(dir / "contacts.csv", [&] { return ContactsCsv(record); });
-  const std::string summary_text = BuildOutput(dir / "summary.json", [&] {
-    JsonObject summary;
-    summary.Add("scenario", scenario.name)
-        .Add("planner", record.planner)
-        .Add("seed", static_cast<unsigned long long>(record.seed))
-        .Add("sensors", scenario.NumSensors())
-        .Add("targets", static_cast<int>(record.targets.size()))
-        .Add("steps", static_cast<int>(record.controls.size()))
-        .Add("time_step", scenario.time_step)
-        .Add("first_detection_time", record.first_detection_time)
-        .Add("detection_events", static_cast<int>(record.detections.size()))
-        .Add("contact_events", static_cast<int>(record.contacts.size()))
-        .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
-        .Add("clamped_controls", record.clamped_controls)
-        .Add("setup_seconds", record.setup_seconds)
-        .Add("wall_seconds", record.wall_seconds);
-    return summary.Text();
-  });
+  const std::string summary_text =
+      BuildOutput(dir / "summary.json", [&] { return MissionSummaryJson(scenario, record); });
 
   WriteFileAtomically(dir / "trajectories.csv", trajectories);
   WriteFileAtomically(dir / "controls.csv", controls);

@@ -54,6 +54,10 @@ MonteCarloResult RunMonteCarlo(const MonteCarloRequest& request,
                                const planners::PlannerRegistry& registry, Transport& transport,
                                const ProgressCallback& progress = {});
 
+// Refuses (sim::InputError) a run of `header`'s conditions, planners and tracks on `threads`
+// workers per rank (0: all cores) that would need more time or memory than sim::limits allow.
+void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& header, int threads);
+
 // "vim,greedy" or "all" -> registry names in order; unknown or repeated names throw
 // sim::InputError naming `option`.
 std::vector<std::string> ParsePlannerList(const std::string& list,

@@ -13,6 +13,9 @@ namespace trackcover::sim {
 void WriteMissionOutputs(const std::filesystem::path& dir, const Scenario& scenario,
                          const MissionRecord& record);
 
+// summary.json's text: counts, first detection and timings of one mission.
+std::string MissionSummaryJson(const Scenario& scenario, const MissionRecord& record);
+
 // The names WriteMissionOutputs produces, for callers that check or list them.
 const std::vector<std::string>& MissionOutputFiles();
 

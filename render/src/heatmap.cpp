@@ -1,9 +1,9 @@
-#include "heatmap.hpp"
+#include "trackcover/render/heatmap.hpp"
 
-namespace trackcover::tools {
+namespace trackcover::render {
 
-render::DensityGrid ToRenderGrid(const sim::DensityGrid& density) {
-  render::DensityGrid out;
+DensityGrid ToRenderGrid(const sim::DensityGrid& density) {
+  DensityGrid out;
   const sim::GridGeometry& g = density.grid;
   out.cell = g.cell;
   out.x0 = g.x0 + (density.ix0 - 0.5) * g.cell;
@@ -16,10 +16,10 @@ render::DensityGrid ToRenderGrid(const sim::DensityGrid& density) {
   return out;
 }
 
-std::optional<render::DensityGrid> Heatmap::At(double t) const {
+std::optional<DensityGrid> Heatmap::At(double t) const {
   const sim::DensityGrid density = model_.MarginalDensity(t);
   if (density.nx <= 0 || density.ny <= 0 || density.values.empty()) return std::nullopt;
   return ToRenderGrid(density);
 }
 
-}  // namespace trackcover::tools
+}  // namespace trackcover::render

@@ -7,21 +7,21 @@
 #include "trackcover/sim/belief.hpp"
 #include "trackcover/sim/coverage.hpp"
 
-namespace trackcover::tools {
+namespace trackcover::render {
 
 // Node-centred coverage grid -> cell-centred render grid: node (ix, iy) becomes the cell
 // centred on it, so the box of stored nodes maps one to one onto raster texels.
-render::DensityGrid ToRenderGrid(const sim::DensityGrid& density);
+DensityGrid ToRenderGrid(const sim::DensityGrid& density);
 
 class Heatmap {
  public:
   // The model is cheap to copy (shared data): take the planning context's, built once.
   explicit Heatmap(sim::CoverageModel model) : model_(std::move(model)) {}
   // f_X(t); nothing when the density is empty (all its mass has left the grid).
-  std::optional<render::DensityGrid> At(double t) const;
+  std::optional<DensityGrid> At(double t) const;
 
  private:
   sim::CoverageModel model_;
 };
 
-}  // namespace trackcover::tools
+}  // namespace trackcover::render

@@ -1,0 +1,32 @@
+#include "trackcover/eval/plan_report.hpp"
+
+#include "trackcover/sim/output_files.hpp"
+
+namespace trackcover::eval {
+
+std::string PlanJson(const sim::Scenario& scenario, const planners::FlownPlan& flown,
+                     double precompute_seconds, double total_seconds) {
+  sim::JsonObject json;
+  json.Add("scenario", scenario.name)
+      .Add("planner", scenario.planner.name)
+      .Add("seed", static_cast<unsigned long long>(scenario.seed))
+      .Add("n", scenario.NumSensors())
+      .Add("K", scenario.NumSteps())
+      .Add("objective", flown.objective)
+      .Add("iterations", flown.report.iterations)
+      .Add("converged", flown.report.converged)
+      .Add("max_constraint_violation", flown.report.max_constraint_violation)
+      .Add("flown_max_separation_violation", flown.max_separation_violation)
+      .Add("contact_events", flown.contact_events)
+      .Add("objective_history", flown.report.objective_history)
+      .Add("coverage_history", flown.report.coverage_history)
+      .Add("violation_history", flown.report.violation_history)
+      .Add("control_change_history", flown.report.control_change_history)
+      .Add("wall_seconds",
+           flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds)
+      .Add("precompute_seconds", precompute_seconds)
+      .Add("total_seconds", total_seconds);
+  return json.Text();
+}
+
+}  // namespace trackcover::eval

@@ -13,6 +13,7 @@ add_library(trackcover_sim
   src/mission_io.cpp
   src/output_files.cpp
   src/output_folders.cpp
+  src/temporaries.cpp
   src/resources.cpp
   # track coverage (issue 3): beliefs, exact and fast P_d
   src/coverage/belief.cpp

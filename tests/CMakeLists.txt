@@ -11,6 +11,7 @@ add_executable(test_sim
   sim/test_world.cpp
   sim/test_resources.cpp
   sim/test_output_files.cpp
+  sim/test_temporaries.cpp
 )
 target_link_libraries(test_sim PRIVATE trackcover::sim Catch2::Catch2WithMain trackcover_warnings)
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

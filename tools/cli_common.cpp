@@ -36,9 +36,25 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& path,
   return scenario;
 }
 
+std::string SafeNamePart(const std::string& text, std::size_t max_bytes) {
+  std::string out = text.substr(0, max_bytes);
+  for (char& c : out) {
+    const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+    if (!kept) c = '_';
+  }
+  for (char& c : out) {  // no hidden folder, and never "." or ".."
+    if (c != '.') break;
+    c = '_';
+  }
+  return out.empty() ? "_" : out;
+}
+
 std::filesystem::path DefaultOutputFolder(OutputKind kind, const sim::Scenario& scenario) {
-  const std::string run =
-      scenario.name + "_" + scenario.planner.name + "_seed" + std::to_string(scenario.seed);
+  // The longest folder, plan_NAME_PLANNER_seedS, is 5 + 128 + 1 + 64 + 5 + 20 = 223 bytes.
+  const std::string name = SafeNamePart(scenario.name, 128);
+  const std::string run = name + "_" + SafeNamePart(scenario.planner.name, 64) + "_seed" +
+                          std::to_string(scenario.seed);
   const std::filesystem::path base("out");
   switch (kind) {
     case OutputKind::kRun:
@@ -48,7 +64,7 @@ std::filesystem::path DefaultOutputFolder(OutputKind kind, const sim::Scenario& 
     case OutputKind::kFigure:
       return base / (run + "_figures");
     case OutputKind::kMonteCarlo:
-      return base / (scenario.name + "_montecarlo");
+      return base / (name + "_montecarlo");
   }
   throw std::logic_error("unknown output kind");
 }

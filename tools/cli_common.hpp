@@ -24,8 +24,14 @@ enum class OutputKind { kRun, kPlan, kFigure, kMonteCarlo };
 
 // The one rule for default output folders, under out/: out/NAME_PLANNER_seedS (run),
 // out/plan_NAME_PLANNER_seedS (plan), out/NAME_PLANNER_seedS_figures (figure) and
-// out/NAME_montecarlo (montecarlo).
+// out/NAME_montecarlo (montecarlo). NAME and PLANNER are SafeNamePart(name, 128) and
+// SafeNamePart(planner, 64), so the folder is always one component directly under out/,
+// within NAME_MAX (255 bytes); ordinary names (paper_fig5) are used as they are.
 std::filesystem::path DefaultOutputFolder(OutputKind kind, const sim::Scenario& scenario);
+// `text` cut to `max_bytes`, every byte outside [A-Za-z0-9._-] (a '/', a space, each byte of a
+// non-ASCII character) replaced by '_', and leading dots by '_': no '/', no hidden folder,
+// never "." or "..".
+std::string SafeNamePart(const std::string& text, std::size_t max_bytes);
 // `given` (an --out value) when set, otherwise the default folder.
 std::filesystem::path OutputFolder(const std::string& given, OutputKind kind,
                                    const sim::Scenario& scenario);

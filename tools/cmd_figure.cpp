@@ -78,7 +78,9 @@ void RunCommand(const FigureOptions& options) {
   const std::string controls_csv = sim::BuildOutput(out / "controls.csv", [&] {
     return sim::PerStepTableCsv("step,time,vehicle,ux,uy", record.times, record.controls);
   });
-  PrepareOutputDirectory(out, options.force);
+  sim::MadeFolders made = PrepareOutputDirectory(
+      out, options.force, "--out",
+      {"trajectories.csv", "panels.csv", "controls.csv", "trajectories.png", "controls.png"});
   sim::WriteFileAtomically(out / "trajectories.csv", trajectories_csv);
   sim::WriteFileAtomically(out / "panels.csv", instants);
   sim::WriteFileAtomically(out / "controls.csv", controls_csv);
@@ -96,6 +98,7 @@ void RunCommand(const FigureOptions& options) {
         who + ":  control histories of sensor " + std::to_string(options.sensor), w, h);
     render::WritePng(out / "controls.png", renderer.Render(scene), render::PngOptions::Small());
   }
+  made.Keep();
   std::printf("%s: trajectories.png (%dx%d), controls.png (sensor %d) and their data -> %s\n",
               record.planner.c_str(), width, height, options.sensor, out.c_str());
 }

@@ -70,11 +70,14 @@ void RunCommand(const PlanOptions& options) {
     return sim::PerStepTableCsv("step,time,vehicle,ux,uy", flown.times, flown.controls);
   });
   const std::string pd = sim::BuildOutput(out / "pd_vs_time.csv", [&] { return PdCsv(flown); });
-  PrepareOutputDirectory(out, options.force);
+  sim::MadeFolders made =
+      PrepareOutputDirectory(out, options.force, "--out",
+                             {"trajectories.csv", "controls.csv", "pd_vs_time.csv", "plan.json"});
   sim::WriteFileAtomically(out / "trajectories.csv", positions);
   sim::WriteFileAtomically(out / "controls.csv", controls);
   sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
   sim::WriteFileAtomically(out / "plan.json", plan_json);
+  made.Keep();
   std::printf("%s: J = %.6g, %d iterations%s, plan %.3f s, precompute %.3f s -> %s\n",
               scenario.planner.name.c_str(), flown.objective, flown.report.iterations,
               flown.report.converged ? " (converged)" : "",

@@ -31,8 +31,10 @@ void RunCommand(const RunOptions& options) {
   mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
   const sim::MissionRecord record =
       sim::RunMission(scenario, *planner, scenario.seed, mission_options);
-  PrepareOutputDirectory(out, options.force);
+  sim::MadeFolders made =
+      PrepareOutputDirectory(out, options.force, "--out", sim::MissionOutputFiles());
   sim::WriteMissionOutputs(out, scenario, record);
+  made.Keep();
   std::printf(
       "%s: %d steps, %zu detection events, first detection %s, %.3f s -> %s\n",
       record.planner.c_str(), static_cast<int>(record.controls.size()), record.detections.size(),

@@ -9,8 +9,11 @@
 #include "trackcover/render/video_encoder.hpp"
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/temporaries.hpp"
 
 int main(int argc, char** argv) {
+  // SIGINT/SIGTERM while a temporary exists wait for it to be removed (sim/temporaries.hpp).
+  trackcover::sim::InstallInterruptHandlers();
   try {
     const trackcover::tools::ParsedCommandLine parsed =
         trackcover::tools::ParseCommandLine(argc, argv);
@@ -21,6 +24,8 @@ int main(int argc, char** argv) {
     }
     std::visit([](const auto& options) { trackcover::tools::RunCommand(options); },
                *parsed.command);
+  } catch (const trackcover::sim::Interrupted& e) {  // every temporary is gone by now
+    trackcover::sim::EndByInterrupt(e.signal);
   } catch (const trackcover::sim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

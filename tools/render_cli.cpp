@@ -17,6 +17,7 @@
 #include "trackcover/render/video_encoder.hpp"
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/resources.hpp"
+#include "trackcover/sim/temporaries.hpp"
 
 namespace trackcover::tools {
 
@@ -108,6 +109,9 @@ void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord&
   for (int i = 0; i < scenario.NumSensors(); ++i)
     extras.planned_paths.push_back(planner.PlannedPath(i));
 
+  // The partial MP4 or frames of a run that was killed (its process gone; any with --force).
+  if (video) sim::RemoveStaleStaging(request.video, request.force);
+  if (!request.frames.empty()) sim::RemoveStaleStaging(request.frames, request.force);
   std::optional<render::VideoEncoder> encoder;
   if (video) {
     render::VideoOptions options;
@@ -128,6 +132,7 @@ void RenderMissionVideo(const sim::Scenario& scenario, const sim::MissionRecord&
   int density_step = -1;
   std::optional<render::DensityGrid> pdf;
   for (std::size_t f = 0; f < steps.size(); ++f) {
+    sim::CheckInterrupted();  // SIGINT/SIGTERM: the encoder and the staging clean up as it unwinds
     const int k = steps[f];
     if (density && k != density_step) {  // consecutive frames often show the same step
       pdf =

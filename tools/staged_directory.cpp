@@ -1,7 +1,5 @@
 #include "staged_directory.hpp"
 
-#include <unistd.h>
-
 #include <string>
 
 #include "trackcover/sim/output_files.hpp"
@@ -10,12 +8,9 @@ namespace trackcover::tools {
 
 namespace fs = std::filesystem;
 
-StagedDirectory::StagedDirectory(fs::path target) : target_(std::move(target)) {
-  const fs::path absolute = fs::absolute(target_);
-  fs::create_directories(absolute.parent_path());
-  std::string name = ".";
-  name.append(absolute.filename().string()).append(".partial-").append(std::to_string(::getpid()));
-  staging_ = absolute.parent_path() / name;
+StagedDirectory::StagedDirectory(fs::path target)
+    : target_(std::move(target)), staging_(sim::StagingPathFor(target_)) {
+  parents_ = sim::MakeFolders(staging_.parent_path());
   std::error_code ec;
   fs::remove_all(staging_, ec);  // a leftover of a killed run with the same pid
   fs::create_directory(staging_, ec);
@@ -28,6 +23,7 @@ StagedDirectory::~StagedDirectory() {
   if (published_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  // Then parents_ removes the folders made for it, and scope_ lets a waiting signal through.
 }
 
 void StagedDirectory::Publish(const std::string& prefix) {
@@ -39,6 +35,7 @@ void StagedDirectory::Publish(const std::string& prefix) {
                              ": " + ec.message());
     }
     published_ = true;
+    parents_.Keep();
     return;
   }
   for (const fs::directory_entry& entry : fs::directory_iterator(target_)) {
@@ -53,6 +50,7 @@ void StagedDirectory::Publish(const std::string& prefix) {
   }
   fs::remove(staging_, ec);
   published_ = true;
+  parents_.Keep();
 }
 
 }  // namespace trackcover::tools

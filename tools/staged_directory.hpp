@@ -1,9 +1,13 @@
 #pragma once
 // A directory of many files (the PNG frames) that appears under its name only when complete:
-// files go into a hidden sibling `.NAME.partial-PID`, which Publish moves into place; without
-// Publish (an error, a full disk) the sibling is removed, so no partial set is ever left under
-// the real name.
+// files go into a hidden sibling `.NAME.partial-PID` (sim::StagingPathFor), which Publish moves
+// into place; without Publish (an error, a full disk, SIGINT) the sibling is removed, and so
+// are the parent folders it had to make, so no partial set is ever left under the real name.
 #include <filesystem>
+#include <string>
+
+#include "trackcover/sim/output_folders.hpp"
+#include "trackcover/sim/temporaries.hpp"
 
 namespace trackcover::tools {
 
@@ -22,6 +26,8 @@ class StagedDirectory {
   void Publish(const std::string& prefix);
 
  private:
+  sim::TemporaryScope scope_;  // destroyed last: a SIGINT waits until the staging is gone
+  sim::MadeFolders parents_;   // the target's parent folders, if this made them
   std::filesystem::path target_;
   std::filesystem::path staging_;
   bool published_ = false;

@@ -95,7 +95,8 @@ std::string ReportMarkdown(const sim::Scenario& scenario, const JournalHeader& h
                            const std::string& command) {
   const MonteCarloSpec& spec = header.spec;
   const int n = static_cast<int>(header.conditions.size());
-  std::string out = "# Monte-Carlo evaluation: " + scenario.name + "\n\n";
+  // One line of valid UTF-8 whatever the name holds: a newline would end the heading.
+  std::string out = "# Monte-Carlo evaluation: " + sim::OneLine(scenario.name) + "\n\n";
   out += std::to_string(n) + " initial conditions";
   if (n != spec.num_conditions) out += " (a subset of " + std::to_string(spec.num_conditions) + ")";
   out += ", sensor starts uniform in the region; condition c uses seed " +

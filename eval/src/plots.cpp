@@ -12,6 +12,7 @@
 
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/output_folders.hpp"
+#include "trackcover/sim/temporaries.hpp"
 
 namespace trackcover::eval {
 namespace {
@@ -31,15 +32,11 @@ void AppendCells(std::string& row, std::initializer_list<double> values) {
   }
 }
 
-std::string GnuplotQuote(const std::string& text) {  // single-quoted: only ' needs doubling
+// Single-quoted: only ' needs doubling. A newline would end the command mid-string, so text
+// that may hold one (the scenario name) goes through sim::OneLine first.
+std::string GnuplotQuote(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string ShellQuote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
 
@@ -68,9 +65,11 @@ std::string Preamble(const std::string& png, int width, int height) {
 
 void RunGnuplot(const fs::path& plots, const std::string& script, const fs::path& png) {
   const std::string part = png.filename().string() + ".part";
-  const std::string command = "cd " + ShellQuote(plots.string()) + " && gnuplot -e " +
-                              ShellQuote("out=" + GnuplotQuote(part)) + " " + ShellQuote(script) +
-                              " 2>&1";
+  const std::string command = "cd " + sim::ShellQuote(plots.string()) + " && gnuplot -e " +
+                              sim::ShellQuote("out=" + GnuplotQuote(part)) + " " +
+                              sim::ShellQuote(script) + " 2>&1";
+  const sim::TemporaryScope scope;  // a SIGINT waits for gnuplot and removes its .part file
+  sim::CheckInterrupted();
   std::FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("cannot start gnuplot");
   std::string output;
@@ -78,6 +77,13 @@ void RunGnuplot(const fs::path& plots, const std::string& script, const fs::path
   while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
   const int status = ::pclose(pipe);
   const fs::path rendered = plots / part;
+  try {
+    sim::CheckInterrupted();  // before judging gnuplot: a Ctrl-C reaches it too
+  } catch (const sim::Interrupted&) {
+    std::error_code ignored;
+    fs::remove(rendered, ignored);
+    throw;
+  }
   if (status != 0 || !fs::exists(rendered) || fs::file_size(rendered) == 0) {
     std::error_code ignored;
     fs::remove(rendered, ignored);
@@ -145,8 +151,8 @@ MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& s
       "# Run here with `gnuplot fig8.gp` to redraw ../fig8.png.\n" +
       Preamble("fig8.png", 1400, 560) + WordLists(planners) + xrange +
       "set multiplot layout 1,2 title " +
-      GnuplotQuote(scenario.name + ": mean (line) and mean ± 3 SD (band) over " + n_text +
-                   " initial conditions, " + std::to_string(header.spec.num_targets) +
+      GnuplotQuote(sim::OneLine(scenario.name) + ": mean (line) and mean ± 3 SD (band) over " +
+                   n_text + " initial conditions, " + std::to_string(header.spec.num_targets) +
                    " target tracks each") +
       "\n"
       "set style fill transparent solid 0.15 noborder\n"
@@ -192,9 +198,9 @@ MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& s
       "# Run here with `gnuplot fig7.gp` to redraw ../fig7.png.\n" +
       Preamble("fig7.png", 1400, 560) + WordLists(planners) + xrange +
       "set multiplot layout 1,2 title " +
-      GnuplotQuote(scenario.name + ": initial condition " + std::to_string(example.condition) +
-                   " (seed " + std::to_string(example.seed) + "), " +
-                   std::to_string(header.spec.num_targets) + " target tracks") +
+      GnuplotQuote(sim::OneLine(scenario.name) + ": initial condition " +
+                   std::to_string(example.condition) + " (seed " + std::to_string(example.seed) +
+                   "), " + std::to_string(header.spec.num_targets) + " target tracks") +
       "\n"
       "set xlabel 't (s)'\n"
       "set ylabel 'probability of detection at t'\n"
@@ -214,11 +220,13 @@ MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& s
 
 void WriteMonteCarloPlots(const fs::path& dir, const MonteCarloPlots& plots) {
   const fs::path plots_dir = dir / "plots";
-  fs::create_directories(plots_dir);
+  sim::MadeFolders made =
+      sim::MakeFolders(plots_dir, {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"});
   sim::WriteFileAtomically(plots_dir / "fig8.csv", plots.fig8_csv);
   sim::WriteFileAtomically(plots_dir / "fig8.gp", plots.fig8_gp);
   sim::WriteFileAtomically(plots_dir / "fig7.csv", plots.fig7_csv);
   sim::WriteFileAtomically(plots_dir / "fig7.gp", plots.fig7_gp);
+  made.Keep();
   RunGnuplot(plots_dir, "fig8.gp", dir / "fig8.png");
   RunGnuplot(plots_dir, "fig7.gp", dir / "fig7.png");
 }

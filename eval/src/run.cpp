@@ -41,14 +41,18 @@ JournalHeader MakeHeader(const MonteCarloRequest& request) {
 }
 
 // The command that reproduces the run (no --threads/--out: they do not change the results).
+// Words a shell would split or expand (a space, a quote, a '$' in the path) are quoted.
 std::string CanonicalCommand(const MonteCarloRequest& request, const JournalHeader& header) {
   std::string planners;
   for (const std::string& p : header.spec.planners) planners += (planners.empty() ? "" : ",") + p;
-  std::string command =
-      "trackcover montecarlo " + request.scenario_file + " --planners " + planners +
-      " --initial-conditions " + std::to_string(header.spec.num_conditions) + " --targets " +
-      std::to_string(header.spec.num_targets) + " --seed " + std::to_string(header.spec.base_seed);
-  if (!request.conditions_text.empty()) command += " --conditions " + request.conditions_text;
+  std::string command = "trackcover montecarlo " + sim::ShellWord(request.scenario_file) +
+                        " --planners " + sim::ShellWord(planners) + " --initial-conditions " +
+                        std::to_string(header.spec.num_conditions) + " --targets " +
+                        std::to_string(header.spec.num_targets) + " --seed " +
+                        std::to_string(header.spec.base_seed);
+  if (!request.conditions_text.empty()) {
+    command += " --conditions " + sim::ShellWord(request.conditions_text);
+  }
   return command;
 }
 

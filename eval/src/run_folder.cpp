@@ -1,6 +1,11 @@
-// Rank 0's output folder: the journal created, or reopened for --resume, and the files of a
-// previous run or an interrupted one cleared away. Nothing outside the run's own names is
-// ever touched.
+// Rank 0's output folder: locked against other runs, the journal created, or reopened for
+// --resume, and the files of a previous run or an interrupted one cleared away. Nothing
+// outside the run's own names is ever touched.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <set>
 
@@ -44,14 +49,46 @@ void RemoveLeftovers(const fs::path& dir) {
   }
 }
 
+FolderLock::FolderLock(const fs::path& dir) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) return;  // PrepareRunFolder's own checks name what is wrong with the folder
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  const int error = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (error == EWOULDBLOCK) {
+    throw sim::InputError("--out " + dir.string() +
+                          ": another trackcover run holds this folder (it is writing its "
+                          "journal); wait for it to finish, or choose another --out");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader& header) {
   RootSetup setup;
   const fs::path& out = request.out;
   const fs::path journal = out / kJournalFile;
+  // Another run's folder is refused before anything in it is read or touched.
+  std::error_code ec;
+  if (fs::is_directory(out, ec)) setup.lock.emplace(out);
   if (!request.resume) {
-    sim::PrepareOutputDirectory(out, request.force);
+    sim::MadeFolders made =
+        sim::PrepareOutputDirectory(out, request.force, "--out", {kJournalFile});
+    if (!setup.lock) {
+      try {  // a folder made just now, perhaps by another run at the same moment
+        setup.lock.emplace(out);
+        sim::CheckOutputDirectory(out, request.force, "--out");
+      } catch (const sim::InputError&) {
+        made.Keep();  // the other run's now
+        throw;
+      }
+    }
     RemovePreviousRun(out);
     setup.journal.emplace(JournalWriter::Create(journal, header));
+    made.Keep();
     setup.todo = header.conditions;
     return setup;
   }

@@ -79,11 +79,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const VideoOptions
   const std::filesystem::path ffmpeg = FindExecutable(options.ffmpeg);
   if (ffmpeg.empty()) CheckFfmpegAvailable(options.ffmpeg);
 
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + std::string temporaries.
-  std::string temp_name = ".";
-  temp_name.append(path.filename().string()).append(".partial-");
-  temp_name.append(std::to_string(::getpid()));
-  temp_path_ = path.parent_path() / temp_name;
+  temp_path_ = sim::StagingPathFor(path);
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
   std::vector<std::string> args = {ffmpeg.string(),
                                    "-hide_banner",
@@ -196,6 +192,7 @@ void VideoEncoder::FailWithFfmpegOutput(const std::string& what) {
   if (reader_.joinable()) reader_.join();
   const std::string output = Tail(ffmpeg_output_);
   Abort();
+  sim::CheckInterrupted();  // ffmpeg had the same Ctrl-C: not a failure of its own
   throw VideoError("ffmpeg failed (" + DescribeStatus(status) + ") " + what +
                    (output.empty() ? "" : ":\n" + output));
 }
@@ -231,6 +228,7 @@ void VideoEncoder::Finish() {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string output = Tail(ffmpeg_output_);
     Abort();
+    sim::CheckInterrupted();
     throw VideoError("ffmpeg failed (" + DescribeStatus(status) + ") writing " + path_.string() +
                      (output.empty() ? "" : ":\n" + output));
   }

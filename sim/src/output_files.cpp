@@ -11,7 +11,115 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "trackcover/sim/temporaries.hpp"
+
 namespace trackcover::sim {
+namespace {
+
+// The length of the well-formed UTF-8 sequence at text[i], or 0 with `skip` set to the length
+// of its maximal ill-formed subpart (Unicode 15, section 3.9; what Python's errors="replace"
+// and browsers turn into one U+FFFD each).
+std::size_t Utf8Sequence(std::string_view text, std::size_t i, std::size_t& skip) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t continuations = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the first continuation byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    continuations = 1;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    continuations = 2;
+    if (lead == 0xE0) low = 0xA0;   // no overlong forms
+    if (lead == 0xED) high = 0x9F;  // no UTF-16 surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    continuations = 3;
+    if (lead == 0xF0) low = 0x90;   // no overlong forms
+    if (lead == 0xF4) high = 0x8F;  // nothing above U+10FFFF
+  } else {
+    skip = 1;
+    return 0;
+  }
+  for (std::size_t k = 1; k <= continuations; ++k) {
+    if (i + k >= text.size() || byte(i + k) < low || byte(i + k) > high) {
+      skip = k;
+      return 0;
+    }
+    low = 0x80;
+    high = 0xBF;
+  }
+  return continuations + 1;
+}
+
+constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
+
+}  // namespace
+
+std::string ValidUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t skip = 0;
+    if (const std::size_t n = Utf8Sequence(text, i, skip); n > 0) {
+      out.append(text.substr(i, n));
+      i += n;
+    } else {
+      out.append(kReplacement);
+      i += skip;
+    }
+  }
+  return out;
+}
+
+std::string ShellQuote(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+std::string ShellWord(std::string_view text) {
+  const auto plain = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           std::string_view("_./,:=+@%-").find(c) != std::string_view::npos;
+  };
+  if (!text.empty() && std::all_of(text.begin(), text.end(), plain)) return std::string(text);
+  const bool control = std::any_of(text.begin(), text.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (!control && ValidUtf8(text) == text) return ShellQuote(text);
+  std::string out = "$'";
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t skip = 0;
+    const std::size_t n = Utf8Sequence(text, i, skip);
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (n > 1 || (n == 1 && c >= 0x20 && c != 0x7f)) {
+      if (c == '\\' || c == '\'') out += '\\';
+      out.append(text.substr(i, n));
+      i += n;
+      continue;
+    }
+    for (std::size_t k = 0; k < (n > 0 ? n : skip); ++k) {  // a control byte or invalid bytes
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(text[i + k]));
+      out += escaped;
+    }
+    i += n > 0 ? n : skip;
+  }
+  return out + "'";
+}
+
+std::string OneLine(std::string_view text) {
+  std::string out = ValidUtf8(text);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return out;
+}
 
 std::string FormatNumber(double value, std::string_view what) {
   if (!std::isfinite(value)) {
@@ -36,8 +144,10 @@ std::string BuildOutput(const std::filesystem::path& file,
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid());
+  // Until the temporary is renamed or removed, SIGINT/SIGTERM wait (sim/temporaries.hpp).
+  const TemporaryScope scope;
+  CheckInterrupted();
+  const std::filesystem::path temp = TemporaryFileFor(path);
   const auto fail = [&](int error, const std::string& what) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
@@ -59,7 +169,16 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 
 std::string JsonQuote(std::string_view text) {
   std::string out = "\"";
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (static_cast<unsigned char>(c) >= 0x80) {  // well-formed UTF-8 as it is, else U+FFFD
+      std::size_t skip = 0;
+      const std::size_t n = Utf8Sequence(text, i, skip);
+      out.append(n > 0 ? text.substr(i, n) : kReplacement);
+      i += n > 0 ? n : skip;
+      continue;
+    }
+    ++i;
     switch (c) {
       case '"':
         out += "\\\"";

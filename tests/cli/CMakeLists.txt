@@ -43,7 +43,8 @@ endif()
 add_test(NAME cli.edge_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edge_cases.sh $<TARGET_FILE:trackcover>
                  ${CMAKE_CURRENT_BINARY_DIR}/edge_cases)
-foreach(hardening_test resource_limits output_safety)
+foreach(hardening_test resource_limits output_safety output_names output_json output_interrupts
+                       montecarlo_lock)
   add_test(NAME cli.${hardening_test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${hardening_test}.sh $<TARGET_FILE:trackcover>
                    ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml

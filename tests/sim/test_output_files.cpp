@@ -105,3 +105,23 @@ TEST_CASE("output files: an unwritable place names the file and writes nothing",
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
   fs::remove_all(dir);
 }
+
+// Any bytes give valid JSON (docs/hardening.md, "Output safety"): well-formed UTF-8 is copied,
+// each maximal ill-formed subsequence becomes one U+FFFD (as Python's errors="replace"), and
+// control characters are escaped. cli.output_json checks every JSON file with Python's parser.
+TEST_CASE("output files: JsonQuote gives valid JSON for any bytes", "[output_files]") {
+  using trackcover::sim::JsonQuote;
+  const std::string fffd = "\xEF\xBF\xBD";
+  CHECK(JsonQuote("paper_fig5") == "\"paper_fig5\"");
+  CHECK(JsonQuote("q\"b\\ \n\t\x01\x1f") == "\"q\\\"b\\\\ \\n\\t\\u0001\\u001f\"");
+  CHECK(JsonQuote("\xc3\xa9t\xc3\xa9 \xe2\x88\x91 \xf0\x9f\x99\x82") ==
+        "\"\xc3\xa9t\xc3\xa9 \xe2\x88\x91 \xf0\x9f\x99\x82\"");  // valid UTF-8 as it is
+  CHECK(JsonQuote("a\xff"
+                  "b") == "\"a" + fffd + "b\"");                         // never a lead byte
+  CHECK(JsonQuote("\xc0\xaf") == "\"" + fffd + fffd + "\"");             // overlong '/'
+  CHECK(JsonQuote("\xed\xa0\x80") == "\"" + fffd + fffd + fffd + "\"");  // a surrogate
+  CHECK(JsonQuote("\xe2\x82") == "\"" + fffd + "\"");                    // cut short at the end
+  CHECK(JsonQuote("\xe2\x82x") == "\"" + fffd + "x\"");                  // cut short before ASCII
+  CHECK(JsonQuote("\xf4\x90\x80\x80") == "\"" + fffd + fffd + fffd + fffd + "\"");  // > U+10FFFF
+  CHECK(JsonQuote(std::string("a\0b", 3)) == "\"a\\u0000b\"");
+}

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "trackcover/render/image.hpp"
+#include "trackcover/sim/temporaries.hpp"
 
 namespace trackcover::render {
 
@@ -36,8 +37,11 @@ void CheckFfmpegAvailable(const std::string& ffmpeg = "ffmpeg");
 
 class VideoEncoder {
  public:
-  // Starts ffmpeg writing to a temporary name beside `path`. Throws MissingDependencyError
-  // without ffmpeg, std::invalid_argument for odd sizes or fps <= 0.
+  // Starts ffmpeg writing to a temporary name beside `path` (.NAME.partial-PID,
+  // sim::StagingPathFor). Throws MissingDependencyError without ffmpeg, std::invalid_argument
+  // for odd sizes or fps <= 0. While the encoder lives, SIGINT/SIGTERM wait for its destructor
+  // (sim::TemporaryScope); if one arrived, a failing ffmpeg (killed by the same Ctrl-C) throws
+  // sim::Interrupted rather than VideoError.
   VideoEncoder(const std::filesystem::path& path, const VideoOptions& options);
   // Without a successful Finish: stops ffmpeg and deletes the temporary file.
   ~VideoEncoder();
@@ -53,6 +57,7 @@ class VideoEncoder {
   void Abort();
   [[noreturn]] void FailWithFfmpegOutput(const std::string& what);
 
+  sim::TemporaryScope scope_;  // first: released after the temporary is gone
   std::filesystem::path path_;
   std::filesystem::path temp_path_;
   VideoOptions options_;

@@ -30,9 +30,11 @@ std::string FormatNumber(double value, std::string_view what = {});
 std::string BuildOutput(const std::filesystem::path& file,
                         const std::function<std::string()>& build);
 
-// Writes to a temporary name in the same directory, fsyncs and renames it over `path`, so a
-// crash or a full disk never leaves a half-written file; on failure the temporary is removed
-// and OutputError names `path` and the system's reason.
+// Writes to a temporary name in the same directory (PATH.tmp.PID), fsyncs and renames it over
+// `path`, so a crash or a full disk never leaves a half-written file; on failure the temporary
+// is removed and OutputError names `path` and the system's reason. A SIGINT or SIGTERM waits
+// until the temporary is gone; one that came before the call throws Interrupted
+// (sim/temporaries.hpp) and writes nothing.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 // Keys keep insertion order, so the text is deterministic. A NaN or infinite value throws
@@ -59,7 +61,24 @@ class JsonObject {
   std::vector<std::pair<std::string, std::string>> fields_;  // key -> JSON text
 };
 
+// A JSON string for any bytes: '"', '\' and control characters escaped, well-formed UTF-8
+// copied, and each maximal ill-formed subsequence replaced by U+FFFD, so the text is always
+// valid JSON and a valid UTF-8 string reads back exactly.
 std::string JsonQuote(std::string_view text);
+
+// `text` with each maximal ill-formed UTF-8 subsequence replaced by U+FFFD.
+std::string ValidUtf8(std::string_view text);
+// ValidUtf8(text) with every control character (newline, tab, DEL, ...) a space: a name put on
+// one line of a script or a Markdown heading.
+std::string OneLine(std::string_view text);
+
+// `text` single-quoted for sh (every byte but NUL kept), e.g. in a popen command.
+std::string ShellQuote(std::string_view text);
+// `text` as one word of a command line a person copies into bash: as it is when it holds only
+// [A-Za-z0-9_./,:=+@%-] (ordinary paths and values), single-quoted when it is otherwise one
+// line of valid UTF-8, and $'...' with \xHH escapes when it holds control characters or
+// invalid UTF-8 (so the text stays one valid line and the shell reads back the same bytes).
+std::string ShellWord(std::string_view text);
 
 // "step,time,<entity>,<a>,<b>" rows, one per entity per step: rows[k][e] at times[k]. The one
 // writer of every per-step trajectory, control and target table. A NaN or infinite value

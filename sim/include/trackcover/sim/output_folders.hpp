@@ -3,8 +3,12 @@
 // (docs/hardening.md): a folder that holds files (another run's?) is refused unless `force`;
 // --force replaces the files the writer makes and leaves any other file alone.
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "trackcover/sim/temporaries.hpp"
 
 namespace trackcover::sim {
 
@@ -15,12 +19,44 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The folders a run made for its outputs (MakeFolders, PrepareOutputDirectory). Unless Keep()
+// is called once the record is complete, the destructor removes from the innermost folder the
+// files named in `outputs` and this process's temporaries, then each folder made, innermost
+// first, if it is empty: a run that fails or is interrupted before its record is complete (a
+// full disk, SIGINT) leaves no folder it made. A SIGINT waits for that (TemporaryScope).
+class [[nodiscard]] MadeFolders {
+ public:
+  MadeFolders() = default;
+  MadeFolders(MadeFolders&& other) noexcept;
+  MadeFolders& operator=(MadeFolders&& other) noexcept;
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+  ~MadeFolders();
+  void Keep();
+
+ private:
+  friend MadeFolders MakeFolders(const std::filesystem::path& dir,
+                                 std::vector<std::string> outputs);
+  void Undo();
+  std::optional<TemporaryScope> scope_;      // held while made_ is not empty
+  std::vector<std::filesystem::path> made_;  // outermost first; the last is the output folder
+  std::vector<std::string> outputs_;
+};
+
+// create_directories(dir), remembering which folders it made; OutputError if one cannot be made.
+MadeFolders MakeFolders(const std::filesystem::path& dir, std::vector<std::string> outputs = {});
+
 // Checked before any work; touches nothing. `option` names the flag in messages ("--out").
+// A folder holding only temporaries of processes that are gone (FILE.tmp.PID of a killed run)
+// counts as empty.
 void CheckOutputDirectory(const std::filesystem::path& dir, bool force, const std::string& option);
-// Checks as above and creates the folder with its parents; called only once there is a
-// complete record to write, so a refused or failed run leaves nothing behind.
-void PrepareOutputDirectory(const std::filesystem::path& dir, bool force,
-                            const std::string& option = "--out");
+// Checks as above, creates the folder with its parents (MakeFolders, with the names of the
+// files the run writes there) and removes the temporaries of processes that are gone (all of
+// them with `force`); called only once there is a complete record to write, so a refused run
+// leaves nothing behind, and one that fails leaves nothing once the guard is dropped unkept.
+MadeFolders PrepareOutputDirectory(const std::filesystem::path& dir, bool force,
+                                   const std::string& option = "--out",
+                                   std::vector<std::string> outputs = {});
 
 // Fails with InputError unless `path`'s folder exists and is writable (a file to write).
 void CheckWritableParent(const std::filesystem::path& path, const std::string& option);

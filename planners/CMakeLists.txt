@@ -4,6 +4,7 @@ add_library(trackcover_planners
   src/evaluation.cpp
   src/params.cpp
   src/registry.cpp
+  src/preflight.cpp
   src/builtin_planners.cpp
   src/sites/assignment.cpp
   src/sites/site_tracking.cpp

@@ -14,6 +14,7 @@ add_library(trackcover_sim
   src/output_files.cpp
   src/output_folders.cpp
   src/resources.cpp
+  src/input_files.cpp
   # track coverage (issue 3): beliefs, exact and fast P_d
   src/coverage/belief.cpp
   src/coverage/belief_build.cpp

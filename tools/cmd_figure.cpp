@@ -9,6 +9,7 @@
 #include "heatmap.hpp"
 #include "progress.hpp"
 #include "render_cli.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/render/allocator_tuning.hpp"
 #include "trackcover/render/figure_scenes.hpp"
@@ -19,6 +20,13 @@
 #include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::tools {
+namespace {
+
+// What `figure` writes into its folder.
+const std::vector<std::string> kFigureFiles = {"trajectories.csv", "panels.csv", "controls.csv",
+                                               "trajectories.png", "controls.png"};
+
+}  // namespace
 
 void RunCommand(const FigureOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
@@ -27,14 +35,17 @@ void RunCommand(const FigureOptions& options) {
                      std::to_string(scenario.NumSensors()) + " sensors (0.." +
                      std::to_string(scenario.NumSensors() - 1) + ")");
   }
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  planners::PreflightOptions preflight;
+  preflight.world_steps = false;  // as `run`: the figures need only the mission
+  planners::CheckBeforeWork(registry, scenario, preflight);
   const std::filesystem::path out = OutputFolder(options.out, OutputKind::kFigure, scenario);
-  CheckOutputDirectory(out, options.force, "--out");
+  CheckOutputDirectory(out, options.force, "--out", kFigureFiles);
   try {
     render::CheckFontAvailable();
   } catch (const render::MissingDependencyError& e) {
     throw UsageError(e.what());
   }
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlanningContext context(scenario);
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
 

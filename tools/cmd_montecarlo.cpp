@@ -2,22 +2,16 @@
 // engine, its journal and outputs; docs/montecarlo.md). This command maps the options onto a
 // request, shows progress on a terminal and prints the summary.
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trackcover/eval/run.hpp"
 #include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/scenario_loader.hpp"
 
 namespace trackcover::tools {
 namespace {
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 void PrintSummary(const sim::Scenario& scenario, const eval::MonteCarloResult& result,
                   const std::filesystem::path& out) {
@@ -54,7 +48,7 @@ void RunCommand(const MonteCarloOptions& options) {
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   eval::MonteCarloRequest request;
   request.scenario = LoadScenarioWithOverrides(options.file, overrides);
-  request.scenario_hash = eval::Fnv1a64(ReadBytes(options.file));
+  request.scenario_hash = eval::Fnv1a64(sim::ReadScenarioBytes(options.file));
   request.scenario_file = options.file;
   request.planners = eval::ParsePlannerList(options.planners, registry);
   request.num_conditions = options.conditions;

@@ -7,11 +7,16 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::tools {
 namespace {
+
+// What `plan` writes into its folder.
+const std::vector<std::string> kPlanFiles = {"trajectories.csv", "controls.csv", "pd_vs_time.csv",
+                                             "plan.json"};
 
 std::string PdCsv(const planners::FlownPlan& flown) {
   std::string out = "step,time,pd_sum\n";
@@ -28,9 +33,11 @@ std::string PdCsv(const planners::FlownPlan& flown) {
 void RunCommand(const PlanOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  registry.Validate(scenario);
+  planners::PreflightOptions preflight;
+  preflight.threads = options.threads;
+  planners::CheckBeforeWork(registry, scenario, preflight);
   const std::filesystem::path out = OutputFolder(options.out, OutputKind::kPlan, scenario);
-  CheckOutputDirectory(out, options.force, "--out");
+  CheckOutputDirectory(out, options.force, "--out", kPlanFiles);
 
   const auto start = std::chrono::steady_clock::now();
   const planners::PlanningContext context(scenario, options.threads);

@@ -7,6 +7,7 @@
 #include "heatmap.hpp"
 #include "progress.hpp"
 #include "render_cli.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/mission_io.hpp"
@@ -15,15 +16,19 @@ namespace trackcover::tools {
 
 void RunCommand(const RunOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
-  CheckVideoRequest(options.video, scenario);  // bad render options exit 2 before the mission
-  CheckMissionTargets(scenario, options.targets, "--targets");
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlanningContext context(scenario);
-  std::unique_ptr<sim::Planner> planner = registry.Create(context);
+  planners::PreflightOptions preflight;
+  preflight.world_steps = false;  // the mission evaluates nothing at the world's steps itself
+  planners::CheckBeforeWork(registry, scenario, preflight);
+  CheckMissionTargets(scenario, options.targets, "--targets");
   const std::filesystem::path out = OutputFolder(options.out, OutputKind::kRun, scenario);
   // Refuse a non-empty directory before the mission, but create it only once there is a
   // complete record to write: a rejected or failed run leaves nothing behind.
-  CheckOutputDirectory(out, options.force, "--out");
+  CheckOutputDirectory(out, options.force, "--out", sim::MissionOutputFiles());
+  // Bad render options, and a video or frames where another output goes, exit 2 before it too.
+  CheckVideoRequest(options.video, scenario, out, sim::MissionOutputFiles());
+  const planners::PlanningContext context(scenario);
+  std::unique_ptr<sim::Planner> planner = registry.Create(context);
 
   sim::MissionOptions mission_options;
   mission_options.num_targets = options.targets;

@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/planners/registry.hpp"
 
 namespace trackcover::tools {
@@ -71,8 +72,9 @@ void PrintSummary(const sim::Scenario& s, const planners::PlannerEntry& planner,
 void RunCommand(const ValidateOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  // Name and parameters are part of a valid scenario.
-  const planners::ParamValues params = registry.Validate(scenario);
+  // Every check `plan` makes before any work, and so every one `run`, `figure` and `montecarlo`
+  // make (they need no more than plan does): one function, so they cannot drift apart.
+  const planners::ParamValues params = planners::CheckBeforeWork(registry, scenario);
   PrintSummary(scenario, *registry.Find(scenario.planner.name), params);
 }
 

@@ -1,5 +1,7 @@
 // trackcover: closed-loop simulator for mobile sensor networks tracking a maneuvering target.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <variant>
 
@@ -10,7 +12,9 @@
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/scenario.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int RunMain(int argc, char** argv) {
   try {
     const trackcover::tools::ParsedCommandLine parsed =
         trackcover::tools::ParseCommandLine(argc, argv);
@@ -41,4 +45,22 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+// Whatever a command printed must have reached standard output: a failed write (a full disk,
+// /dev/full, a closed pipe) is exit 1 with the reason, never a silent exit 0.
+int FinishStandardOutput(int code) {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && std::ferror(stdout) == 0) return code;
+  std::fprintf(stderr, "error: cannot write to standard output: %s\n",
+               error != 0 ? std::strerror(error) : "a write failed");
+  return code != 0 ? code : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return FinishStandardOutput(RunMain(argc, argv));
 }

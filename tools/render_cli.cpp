@@ -47,8 +47,65 @@ FrameSize ParseFrameSize(const std::string& text, bool even) {
   return size;
 }
 
-void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario) {
+namespace {
+
+// One path for comparisons: absolute, its existing part resolved (symlinks, "..").
+fs::path Identity(const fs::path& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  if (ec) return path.lexically_normal();
+  fs::path canonical = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : canonical;
+}
+
+// Distinct outputs take distinct paths: the video, the frames' folder, the --out folder and
+// each file the command writes there. A new frame set also replaces the frame_* entries of
+// its folder, so no other output may be one of them.
+void CheckDistinctOutputs(const VideoRequest& request, const fs::path& out,
+                          const std::vector<std::string>& out_files) {
+  struct Output {
+    std::string what;
+    fs::path path;
+  };
+  std::vector<Output> taken = {{"the --out directory " + out.string(), Identity(out)}};
+  for (const std::string& name : out_files) {
+    taken.push_back({"--out's " + name, Identity(out / name)});
+  }
+  const auto claim = [&taken](const std::string& option, const std::string& value) {
+    const fs::path path = Identity(value);
+    for (const Output& other : taken) {
+      if (path == other.path) {
+        throw UsageError(option + " " + value + " is " + other.what +
+                         ": give each output its own path");
+      }
+    }
+  };
+  if (!request.frames.empty()) {
+    claim("--frames", request.frames);
+    taken.push_back({"the --frames directory", Identity(request.frames)});
+  }
+  if (!request.video.empty()) claim("--video", request.video);
+  if (request.frames.empty()) return;
+  const fs::path frames = Identity(request.frames);
+  const auto inside_frames = [&frames](const fs::path& path) {
+    return path.parent_path() == frames && path.filename().string().rfind("frame_", 0) == 0;
+  };
+  if (!request.video.empty() && inside_frames(Identity(request.video))) {
+    throw UsageError("--video " + request.video + " is a frame_* entry of --frames " +
+                     request.frames + ", which a new set of frames replaces: choose another name");
+  }
+  if (inside_frames(Identity(out))) {
+    throw UsageError("--out " + out.string() + " is a frame_* entry of --frames " + request.frames +
+                     ", which a new set of frames replaces: choose another name");
+  }
+}
+
+}  // namespace
+
+void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario,
+                       const fs::path& out, const std::vector<std::string>& out_files) {
   if (!request.Wanted()) return;
+  CheckDistinctOutputs(request, out, out_files);
   if (!(request.fps > 0) || !std::isfinite(request.fps) || request.fps > sim::limits::kMaxFps) {
     throw UsageError("--fps must be within (0, " + std::to_string(sim::limits::kMaxFps) +
                      "], got " + std::to_string(request.fps));
@@ -88,7 +145,10 @@ void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenari
       throw UsageError(e.what());
     }
   }
-  if (!request.frames.empty()) CheckOutputDirectory(request.frames, request.force, "--frames");
+  if (!request.frames.empty()) {
+    CheckOutputDirectory(request.frames, request.force, "--frames", {"frame_000001.png"});
+    CheckCreatableDirectory(request.frames, "--frames");  // the staged folder beside it
+  }
   try {
     render::CheckFontAvailable();
   } catch (const render::MissingDependencyError& e) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "command_line.hpp"
 #include "trackcover/render/density_grid.hpp"
@@ -27,8 +28,10 @@ using DensitySource = std::function<std::optional<render::DensityGrid>(double)>;
 
 // Throws UsageError for bad values, too many frames for the scenario's horizon (sim::limits,
 // resources.hpp), an unwritable destination, an existing output (without force), a missing ffmpeg
-// (naming its package) or a missing font. Touches nothing.
-void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario);
+// (naming its package) or a missing font, and for a video or frames folder at the path of
+// another output: each other, the `out` folder or one of its `out_files`. Leaves nothing behind.
+void CheckVideoRequest(const VideoRequest& request, const sim::Scenario& scenario,
+                       const std::filesystem::path& out, const std::vector<std::string>& out_files);
 
 // Renders frames f = 1..N at t = T0 + f / fps (render::FrameSteps), with the planner's
 // intended paths and, if `density` is set, the pdf heat map. Shows progress on a terminal.

@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -192,21 +191,31 @@ std::string FrameRecord(RecordKind kind, std::string_view payload) {
 }
 
 JournalContents ReadJournal(const std::filesystem::path& path) {
+  // Read record by record, never more than the file holds: a length is checked against the
+  // bytes left before its payload is read, and reading stops at the first record that is not
+  // whole and sound, so a damaged or foreign file costs no more than its valid prefix.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error("cannot read " + path.string() + ": not a regular file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in || ec) throw std::runtime_error("cannot read " + path.string());
   JournalContents contents;
   std::set<int> seen;
-  std::size_t pos = 0;
-  while (bytes.size() - pos >= kFrameBytes) {
-    const std::string_view frame(bytes.data() + pos, kFrameBytes);
-    if (frame.substr(0, 4) != kMagic) break;
+  std::uint64_t pos = 0;
+  std::string frame(kFrameBytes, '\0');
+  std::string payload;
+  while (size - pos >= kFrameBytes) {
+    if (!in.read(frame.data(), static_cast<std::streamsize>(kFrameBytes))) break;
+    if (std::string_view(frame).substr(0, 4) != kMagic) break;
     const char kind = frame[4];
-    codec::Reader sizes(frame.substr(5));
+    codec::Reader sizes(std::string_view(frame).substr(5));
     const std::uint64_t length = sizes.U64();
     const std::uint64_t checksum = sizes.U64();
-    if (length > bytes.size() - pos - kFrameBytes) break;  // torn: the payload never finished
-    const std::string_view payload(bytes.data() + pos + kFrameBytes, length);
+    if (length > size - pos - kFrameBytes) break;  // torn: the payload never finished
+    payload.resize(static_cast<std::size_t>(length));
+    if (!in.read(payload.data(), static_cast<std::streamsize>(length))) break;
     if (Fnv1a64(payload) != checksum) break;
     try {
       if (kind == static_cast<char>(RecordKind::kHeader) && !contents.header && pos == 0) {
@@ -225,7 +234,7 @@ JournalContents ReadJournal(const std::filesystem::path& path) {
     pos += kFrameBytes + length;
   }
   contents.valid_bytes = pos;
-  contents.dropped_bytes = bytes.size() - pos;
+  contents.dropped_bytes = size - pos;
   return contents;
 }
 

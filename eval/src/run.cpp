@@ -11,6 +11,7 @@
 #include "run_steps.hpp"
 #include "trackcover/eval/condition_pool.hpp"
 #include "trackcover/eval/plots.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/output_folders.hpp"
 
@@ -180,8 +181,12 @@ MonteCarloResult RunMonteCarlo(const MonteCarloRequest& request,
   result.root = transport.root();
   result.header = MakeHeader(request);
   const JournalHeader& header = result.header;
-  for (const std::string& name : header.spec.planners) {  // bad parameters, sizes exit 2 up front
-    registry.Validate(ConditionScenario(scenario, name, scenario.seed));
+  // Bad parameters, sizes and starts exit 2 up front, with the checks `validate` makes.
+  planners::PreflightOptions preflight;
+  preflight.threads = request.threads;
+  for (const std::string& name : header.spec.planners) {
+    planners::CheckBeforeWork(registry, ConditionScenario(scenario, name, scenario.seed),
+                              preflight);
   }
   CheckMonteCarloSize(scenario, header, request.threads);
   if (request.plots) CheckGnuplotAvailable();

@@ -3,6 +3,9 @@
 // ever touched.
 #include <cstdio>
 #include <set>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "run_steps.hpp"
 #include "trackcover/sim/output_folders.hpp"
@@ -48,7 +51,12 @@ RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader
   RootSetup setup;
   const fs::path& out = request.out;
   const fs::path journal = out / kJournalFile;
+  // Everything the run writes, each where a file can go: checked before the folder is touched.
+  std::vector<std::string> files = {kJournalFile};
+  for (const char* name : kOutputs) files.emplace_back(name);
+  for (const char* name : kPlotFiles) files.push_back(std::string("plots/") + name);
   if (!request.resume) {
+    sim::CheckOutputDirectory(out, request.force, "--out", files);
     sim::PrepareOutputDirectory(out, request.force);
     RemovePreviousRun(out);
     setup.journal.emplace(JournalWriter::Create(journal, header));
@@ -59,6 +67,13 @@ RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader
     throw sim::InputError("--resume: " + out.string() + " holds no " + kJournalFile +
                           " (nothing to resume); run without --resume");
   }
+  std::error_code ec;
+  if (!fs::is_regular_file(journal, ec)) {
+    throw sim::InputError(
+        "--resume: " + journal.string() +
+        " is not a regular file (a directory?): remove it, or choose another --out");
+  }
+  sim::CheckOutputDirectory(out, /*force=*/true, "--out", files);  // the outputs still to come
   JournalContents contents = ReadJournal(journal);
   if (!contents.header) {
     throw sim::InputError("--resume: " + journal.string() +

@@ -30,14 +30,29 @@ std::optional<bool> ParseBool(const std::string& text) {
   return std::nullopt;
 }
 
+// The shortest text that reads back as `x` ("1e-09", "0.5", "1000000"), for messages.
+std::string Shortest(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+bool BelowMin(const ParamDecl& decl, double x) {
+  return decl.min && (decl.min->exclusive ? !(x > decl.min->value) : x < decl.min->value);
+}
+
+bool AboveMax(const ParamDecl& decl, double x) {
+  return decl.max && (decl.max->exclusive ? !(x < decl.max->value) : x > decl.max->value);
+}
+
 std::string Describe(const ParamDecl& decl) {
   std::string text = decl.name + " (" + ToString(decl.type);
   if (decl.type == ParamType::kChoice) {
     text += ": one of";
     for (const std::string& c : decl.choices) text += " " + c;
   }
-  if (decl.min) text += ", >= " + std::to_string(*decl.min);
-  if (decl.max) text += ", <= " + std::to_string(*decl.max);
+  if (decl.min) text += (decl.min->exclusive ? ", > " : ", >= ") + Shortest(decl.min->value);
+  if (decl.max) text += (decl.max->exclusive ? ", < " : ", <= ") + Shortest(decl.max->value);
   return text + ", default " + decl.default_value + ")";
 }
 
@@ -64,8 +79,9 @@ std::string Check(const ParamDecl& decl, const std::string& value) {
       }
       return "";
   }
-  if (decl.min && *numeric < *decl.min) return "expected " + Describe(decl) + ", got " + value;
-  if (decl.max && *numeric > *decl.max) return "expected " + Describe(decl) + ", got " + value;
+  if (BelowMin(decl, *numeric) || AboveMax(decl, *numeric)) {
+    return "expected " + Describe(decl) + ", got " + value;
+  }
   return "";
 }
 
@@ -83,6 +99,13 @@ std::string ToString(ParamType type) {
       return "choice";
   }
   return "unknown";
+}
+
+sim::SourceLocation ParamLocation(const sim::Scenario& scenario, const std::string& name) {
+  for (const sim::PlannerParam& param : scenario.planner.params) {
+    if (param.key == name) return param.where;
+  }
+  return scenario.planner.where;
 }
 
 const std::string& ParamValues::Raw(const std::string& name) const {

@@ -14,6 +14,7 @@
 #include "coverage/impl.hpp"
 #include "coverage/kernel.hpp"
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/output_folders.hpp"
 
 namespace trackcover::sim {
 namespace {
@@ -227,6 +228,25 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
   return r;
 }
 
+double EstimateCoverageFieldBytes(const Scenario& scenario, int num_times, double radius) {
+  const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+  const GridFrame grid = FrameOf(scenario, settings);
+  // CoverageField::EstimateBytes on the marginal boxes' upper bounds: each box widened by the
+  // disk's reach in nodes on both sides (field.cpp's NodeReach).
+  const double pad = 2.0 * (std::ceil(radius / grid.cell + 0.5 * (1.0 + std::sqrt(2.0))) + 1.0);
+  const double samples =
+      std::min(static_cast<double>(num_times), static_cast<double>(kMarginalSamples));
+  const double span = scenario.tf - scenario.t0;
+  double sum = 0.0;
+  for (double k = 1; k <= samples; ++k) {
+    const Extent e = ReachAt(scenario.target, scenario.t0 + span * k / samples);
+    const double nx = AxisNodes(e.x, grid.x0, grid.cell, grid.nodes.x());
+    const double ny = AxisNodes(e.y, grid.y0, grid.cell, grid.nodes.y());
+    if (nx * ny > 0.0) sum += (nx + pad) * (ny + pad);
+  }
+  return num_times * (kMarginalOverheadBytes + 4.0 * sum / samples);
+}
+
 void CheckScenarioResources(const Scenario& scenario) {
   const double n = scenario.NumSensors();
   if (n > limits::kMaxSensors) {
@@ -239,6 +259,19 @@ void CheckScenarioResources(const Scenario& scenario) {
   const ResourceEstimate r = EstimateResources(scenario);
   if (!(r.grid_nodes <= limits::kMaxGridNodes)) {
     const Eigen::Vector2d nodes = coverage_detail::BeliefGridNodes(scenario.region, settings);
+    // A margin given in the file is to blame when the region alone would fit.
+    CoverageSettings bare = settings;
+    bare.margin = 0.0;
+    const double bare_nodes = coverage_detail::BeliefGridNodes(scenario.region, bare).prod();
+    if (scenario.coverage.margin && bare_nodes <= limits::kMaxGridNodes) {
+      Refuse(scenario, "coverage.margin",
+             "a margin of " + DescribeCount(settings.margin) +
+                 " m per side makes the belief grid " + DescribeCount(nodes.x()) + " x " +
+                 DescribeCount(nodes.y()) + " nodes (cell " + DescribeCount(settings.cell_size) +
+                 " m), more than the limit of " + DescribeCount(limits::kMaxGridNodes) +
+                 ": lower coverage.margin (the region alone needs " + DescribeCount(bare_nodes) +
+                 " nodes)");
+    }
     Refuse(scenario, CellKey(scenario),
            "the belief grid would have " + DescribeCount(nodes.x()) + " x " +
                DescribeCount(nodes.y()) + " nodes (region plus a margin of " +
@@ -302,12 +335,27 @@ void CheckScenarioResources(const Scenario& scenario) {
   }
 }
 
-void CheckMarginalTable(const Scenario& scenario, int num_times, int threads) {
+void CheckMarginalTable(const Scenario& scenario, int num_times, int threads,
+                        const std::string& threads_option) {
   const ResourceEstimate r = EstimateResources(scenario, 1, num_times);
   const double workers =
       threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());  // 0: all cores
-  const double bytes =
-      r.marginal_bytes + r.belief_bytes + (workers - 1) * r.scratch_bytes_per_thread;
+  const double one_thread = r.marginal_bytes + r.belief_bytes;
+  const double bytes = one_thread + (workers - 1) * r.scratch_bytes_per_thread;
+  if (!(bytes <= limits::kMemoryBytes) && one_thread <= limits::kMemoryBytes) {
+    // The threads' scratch buffers are what does not fit: the option is to blame.
+    const double most = std::floor((limits::kMemoryBytes - one_thread) /
+                                   std::max(r.scratch_bytes_per_thread, 1.0)) +
+                        1.0;
+    const std::string count = std::to_string(static_cast<long long>(workers));
+    throw InputError(threads_option + " " + std::to_string(threads) +
+                     (threads > 0 ? "" : " (all " + count + " cores)") +
+                     ": the target pdf precomputed at " + std::to_string(num_times) + " times on " +
+                     count + " threads needs about " + DescribeBytes(bytes) +
+                     " (one thread's buffers: " + DescribeBytes(r.scratch_bytes_per_thread) +
+                     "), more than the limit of " + DescribeBytes(limits::kMemoryBytes) +
+                     ": use at most " + std::to_string(static_cast<long long>(most)) + " threads");
+  }
   if (!(bytes <= limits::kMemoryBytes)) {
     const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
     const bool world_steps = num_times == scenario.NumSteps();

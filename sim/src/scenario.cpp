@@ -89,11 +89,12 @@ std::vector<Eigen::Vector2d> InitialPositions(const Scenario& scenario, std::uin
       }
     }
     if (!done) {
-      throw ScenarioError(SourceLocation{scenario.source_file, 0, 0}, "sensors",
+      throw ScenarioError(scenario.Where("sensors"), "sensors",
                           "could not place vehicle " + std::to_string(i) + " of " +
                               std::to_string(n) + " without hull overlap after " +
-                              std::to_string(limits::kMaxPlacementAttempts) +
-                              " attempts: the region is too crowded for that many hulls");
+                              std::to_string(limits::kMaxPlacementAttempts) + " attempts (seed " +
+                              std::to_string(seed) +
+                              "): the region is too crowded for that many hulls");
     }
   }
   return positions;

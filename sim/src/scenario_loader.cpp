@@ -1,14 +1,12 @@
 #include "trackcover/sim/scenario_loader.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <numbers>
 #include <utility>
 
+#include "trackcover/sim/input_files.hpp"
 #include "trackcover/sim/resources.hpp"
 #include "yaml_reader.hpp"
 
@@ -289,7 +287,8 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region
     }
     SensorSpec spec;
     spec.fov_radius = Positive(map.Required("fov_radius"));
-    if (const auto hull = map.Optional("hull_radius")) {
+    const std::optional<YamlValue> hull = map.Optional("hull_radius");
+    if (hull) {
       spec.hull_radius = Positive(*hull);
       if (spec.hull_radius < limits::kMinHullRadius) {
         hull->Fail("must be at least " + Fmt(limits::kMinHullRadius) + " m, got " +
@@ -306,6 +305,18 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region
     if (positions.IsScalar()) {
       if (positions.AsString() != "uniform")
         positions.Fail(expected + ", got " + positions.Describe());
+      // A uniform start keeps the hull inside the walls (InitialPositions): the region must be
+      // wider and taller than the hull, whatever the seed.
+      if (!(region.Width() > 2.0 * spec.hull_radius) ||
+          !(region.Height() > 2.0 * spec.hull_radius)) {
+        const std::string what = "uniform starts need the region (" + Fmt(region.Width()) + " x " +
+                                 Fmt(region.Height()) +
+                                 " m) wider and taller than a hull's diameter, " +
+                                 Fmt(2.0 * spec.hull_radius) + " m";
+        if (hull) hull->Fail(what + ": use a smaller hull_radius or a larger region");
+        positions.Fail(what + " (the default hull_radius " + Fmt(spec.hull_radius) +
+                       " m): set a smaller hull_radius or a larger region");
+      }
       for (std::uint64_t i = 0; i < count; ++i) sensors.push_back(spec);
     } else if (positions.IsList()) {
       const auto items = positions.AsList(
@@ -351,7 +362,10 @@ CoverageGridSpec ReadCoverage(const YamlValue& value,
     coverage.cell_size = Positive(*cell);
     locations[cell->Path()] = cell->Where();
   }
-  if (const auto margin = map.Optional("margin")) coverage.margin = NonNegative(*margin);
+  if (const auto margin = map.Optional("margin")) {
+    coverage.margin = NonNegative(*margin);
+    locations[margin->Path()] = margin->Where();
+  }
   map.Finish();
   return coverage;
 }
@@ -391,28 +405,32 @@ Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name)
   return scenario;
 }
 
+std::string ReadScenarioBytes(const std::string& path) {
+  const auto max_bytes = static_cast<std::size_t>(limits::kMaxScenarioFileBytes);
+  BoundedRead read = ReadAtMost(path, max_bytes);
+  const auto reason = [&read] {
+    return read.error != 0 ? std::string(std::strerror(read.error)) : "unknown error";
+  };
+  switch (read.status) {
+    case BoundedRead::Status::kOk:
+      return std::move(read.bytes);
+    case BoundedRead::Status::kCannotOpen:
+      throw ScenarioError(SourceLocation{path, 0, 0}, "",
+                          "cannot open the scenario file: " + reason());
+    case BoundedRead::Status::kCannotRead:
+      throw ScenarioError(SourceLocation{path, 0, 0}, "",
+                          "cannot read the scenario file: " + reason());
+    case BoundedRead::Status::kTooLarge:
+      break;
+  }
+  throw ScenarioError(SourceLocation{path, 0, 0}, "",
+                      "the scenario file is larger than the limit of " +
+                          DescribeByteLimit(limits::kMaxScenarioFileBytes) +
+                          " (a real scenario is a few kB; reading stopped there)");
+}
+
 Scenario LoadScenarioFile(const std::string& path) {
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw ScenarioError(SourceLocation{path, 0, 0}, "",
-                        std::string("cannot open the scenario file: ") +
-                            (error != 0 ? std::strerror(error) : "unknown error"));
-  }
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) {
-    // e.g. a directory: opening succeeds on Linux, reading fails with EISDIR.
-    const int error = errno;
-    throw ScenarioError(SourceLocation{path, 0, 0}, "",
-                        std::string("cannot read the scenario file: ") +
-                            (error != 0 ? std::strerror(error) : "unknown error"));
-  }
-  return LoadScenarioText(text, path);
+  return LoadScenarioText(ReadScenarioBytes(path), path);
 }
 
 }  // namespace trackcover::sim

@@ -208,7 +208,18 @@ std::optional<double> ParseAngleExpression(std::string_view s) {
 // ---------------------------------------------------------------------------------------------
 
 YamlValue::YamlValue(YAML::Node node, std::string file, std::string path, YAML::Mark mark)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {}
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {
+  // yaml-cpp gives an untagged node "?" (plain) or "!" (quoted), and a null one "". An explicit
+  // tag (!!int, !!str, !custom) is refused whatever it says: a value's type is its key's, and
+  // yaml-cpp would otherwise ignore the tag (`!!int 0.1` reading as 0.1).
+  const std::string& tag = node_.IsDefined() ? node_.Tag() : std::string();
+  if (!tag.empty() && tag != "?" && tag != "!") {
+    constexpr std::string_view kCore = "tag:yaml.org,2002:";
+    const std::string shown = tag.rfind(kCore, 0) == 0 ? "!!" + tag.substr(kCore.size()) : tag;
+    Fail("explicit YAML tags are not supported, got " + Quote(shown) +
+         ": remove it (each key's type is fixed by the schema)");
+  }
+}
 
 SourceLocation YamlValue::Where() const {
   return LocationOf(file_, mark_);
@@ -376,6 +387,10 @@ YamlMap::YamlMap(const YamlValue& value, std::vector<std::string> allowed, bool 
     if (!key_node.IsScalar()) key_value.Fail("expected a string key, got " + key_value.Describe());
     const std::string key = key_node.Scalar();
     const YamlValue member = self_.Member(key, it->second, key_mark);
+    if (key == "<<" && key_node.Tag() == "?") {  // a quoted "<<" is an ordinary key
+      throw ScenarioError(LocationOf(self_.File(), key_mark), member.Path(),
+                          "YAML merge keys ('<<') are not supported: write the keys out in full");
+    }
     if (const Entry* first = Find(key)) {
       const SourceLocation where = LocationOf(self_.File(), first->key_mark);
       throw ScenarioError(

@@ -43,7 +43,10 @@ endif()
 add_test(NAME cli.edge_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edge_cases.sh $<TARGET_FILE:trackcover>
                  ${CMAKE_CURRENT_BINARY_DIR}/edge_cases)
-foreach(hardening_test resource_limits output_safety)
+# Up-front refusal (issue 18): folders that cannot be made, validate agreeing with the commands,
+# a failed write to stdout, output paths of the wrong kind or shared, bounded input reads.
+foreach(hardening_test resource_limits output_safety uncreatable_out validate_agrees stdout_full
+                       output_kinds bounded_input)
   add_test(NAME cli.${hardening_test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${hardening_test}.sh $<TARGET_FILE:trackcover>
                    ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml

@@ -127,3 +127,33 @@ TEST_CASE("a journal from a different run is told apart field by field", "[monte
   other.conditions = {0, 1, 2, 3};
   CHECK(!eval::CompareHeaders(Header(), other).empty());
 }
+
+TEST_CASE("reading a journal costs its valid records only, and needs a regular file",
+          "[montecarlo][journal]") {
+  // The whole file was read into memory before its records were looked at: 64 GiB of zeros
+  // after the records (a sparse file, no disk used) asked for 64 GiB.
+  const fs::path path = TempJournal("sparse_tail.tcmj");
+  {
+    eval::JournalWriter writer = eval::JournalWriter::Create(path, Header());
+    writer.Append(eval::RecordKind::kCondition, eval::EncodeCondition(Outcome(2)));
+  }
+  const std::uintmax_t valid = fs::file_size(path);
+  const std::uintmax_t tail = std::uintmax_t{64} << 30;
+  fs::resize_file(path, valid + tail);
+  const eval::JournalContents contents = eval::ReadJournal(path);
+  CHECK(contents.header.has_value());
+  CHECK(contents.conditions.size() == 1);
+  CHECK(contents.valid_bytes == valid);
+  CHECK(contents.dropped_bytes == tail);
+  // A length prefix beyond the file's end is a torn record, never an allocation.
+  std::string frame = eval::FrameRecord(eval::RecordKind::kCondition, "x");
+  frame[5 + 7] = '\x7f';  // the top byte of the payload length: ~9e18 bytes
+  fs::resize_file(path, valid);
+  std::ofstream(path, std::ios::binary | std::ios::app) << frame;
+  CHECK(eval::ReadJournal(path).valid_bytes == valid);
+  fs::remove(path);
+  // Not a regular file: refused without reading (a directory, /dev/zero).
+  CHECK_THROWS_WITH(eval::ReadJournal(fs::temp_directory_path()),
+                    Catch::Contains("not a regular file"));
+  CHECK_THROWS_WITH(eval::ReadJournal("/dev/zero"), Catch::Contains("not a regular file"));
+}

@@ -11,6 +11,7 @@
 #include "support/paper_fig5.hpp"
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/coverage_field.hpp"
+#include "trackcover/sim/output_folders.hpp"
 #include "trackcover/sim/resources.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 
@@ -128,4 +129,50 @@ TEST_CASE("resources: a planner's coverage field is estimated from above and ref
     CHECK(e.key_path() == "region");  // paper_fig4 leaves the cell automatic
     CHECK(std::string(e.what()).find("P_d field") != std::string::npos);
   }
+}
+
+TEST_CASE("resources: a huge coverage.margin is blamed on the margin, not the cell",
+          "[resources]") {
+  // The region alone fits the grid: the margin is what passes the limit, whatever the cell.
+  const std::string edited =
+      Fig5With("planner:", "coverage: {cell_size: 1, margin: 1e308}\nplanner:");
+  try {
+    LoadScenarioText(edited, "edit.yaml");
+    FAIL("the margin was accepted");
+  } catch (const ScenarioError& e) {
+    INFO(e.what());
+    CHECK(e.key_path() == "coverage.margin");
+    CHECK(e.where().line > 0);
+    CHECK_THAT(e.message(), Catch::Contains("lower coverage.margin"));
+  }
+  // A grid too fine for the region itself still names the cell.
+  CHECK(RefusedKey(Fig5With("planner:", "coverage: {cell_size: 0.001, margin: 1}\nplanner:")) ==
+        "coverage.cell_size");
+}
+
+TEST_CASE("resources: too many threads for the marginal table are blamed on the thread option",
+          "[resources]") {
+  const auto scenario =
+      trackcover::testing::LoadShippedScenario(trackcover::testing::kPaperFig5File);
+  CHECK_NOTHROW(trackcover::sim::CheckMarginalTable(scenario, scenario.NumSteps(), 1));
+  try {
+    trackcover::sim::CheckMarginalTable(scenario, scenario.NumSteps(), 4096, "--threads");
+    FAIL("4096 threads' buffers were accepted");
+  } catch (const trackcover::sim::InputError& e) {
+    INFO(e.what());
+    CHECK_THAT(std::string(e.what()),
+               Catch::StartsWith("--threads 4096: ") && Catch::Contains("use at most"));
+  }
+}
+
+TEST_CASE("resources: the P_d field estimate from sizes alone bounds the real field",
+          "[resources]") {
+  // What the up-front check (planners/preflight.hpp) uses, against the field really built.
+  const auto scenario = Fig4Scenario();
+  const trackcover::sim::FastCoverage fast = Fig4Marginals(scenario);
+  const double r = scenario.sensors.front().fov_radius;
+  const double real = trackcover::sim::CoverageField::EstimateBytes(fast, r);
+  const double estimate = trackcover::sim::EstimateCoverageFieldBytes(scenario, 50, r);
+  CHECK(estimate >= real);
+  CHECK(estimate <= 5.0 * real);
 }

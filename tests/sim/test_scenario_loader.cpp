@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -699,5 +700,64 @@ TEST_CASE("InitialPositions: dense packing never overlaps; overfull regions thro
   } catch (const ScenarioError& e) {
     CHECK_THAT(e.message(), Catch::Contains("too crowded"));
     CHECK(e.where().file == kFile);
+  }
+}
+
+TEST_CASE("loader: YAML merge keys and explicit tags are refused at their node",
+          "[scenario_loader]") {
+  // yaml-cpp reads `<<` as a plain key: in a map of free keys it went unnoticed and the map's
+  // own keys were then reported missing.
+  CheckEdit("heading: {distribution: uniform, low: -pi/3, high: pi/4}",
+            "heading: {<<: {distribution: uniform}, low: -pi/3, high: pi/4}", 13, "<<",
+            "target.intervals[0].heading.<<", "merge keys ('<<') are not supported");
+  CheckEdit("region: {x_min: 0,", "region: {<<: {x_min: 0}, x_min: 0,", 3, "<<", "region.<<",
+            "merge keys");
+  // A quoted "<<" is an ordinary key (here an unknown parameter name is the planner's to judge).
+  CHECK_NOTHROW(LoadScenarioText(Replace(kBase, "{spacing: 3,", "{\"<<\": 3,"), kFile));
+  // yaml-cpp ignores tags: `!!int 0.5` read as 0.5, `!!str 7` as the number 7.
+  CheckEdit("time_step: 0.5", "time_step: !!int 0.5", 5, "!!int", "time_step",
+            "explicit YAML tags are not supported, got '!!int'");
+  CheckEdit("seed: 7", "seed: !!str 7", 2, "!!str", "seed", "got '!!str'");
+  CheckEdit("name: test", "name: !custom test", 1, "!custom", "name", "got '!custom'");
+  CheckEdit("coverage: {cell_size", "coverage: !!map {cell_size", 35, "!!map", "coverage",
+            "got '!!map'");
+  CheckEdit("    mean: [10, 0]", "    mean: [10, !!float 0]", 8, "!!float",
+            "target.initial_position.mean[1]", "got '!!float'");
+}
+
+TEST_CASE("loader: uniform starts need a region wider than the hull, whatever the seed",
+          "[scenario_loader]") {
+  // InitialPositions keeps a hull inside the walls: no seed can place this one.
+  CheckEdit("hull_radius: 0.25", "hull_radius: 50", 26, "50", "sensors[1].hull_radius",
+            "uniform starts need the region (100 x 100 m) wider and taller than a hull's "
+            "diameter, 100 m");
+  CHECK_NOTHROW(LoadScenarioText(Replace(kBase, "hull_radius: 0.25", "hull_radius: 49"), kFile));
+}
+
+TEST_CASE("loader: an input is read only up to its size limit, whatever the file",
+          "[scenario_loader]") {
+  const std::string limit = "larger than the limit of 16 MiB";
+  SECTION("an endless device") {
+    // Read to the end before, allocating until std::bad_alloc (4 GB on the issue's machine).
+    try {
+      LoadScenarioFile("/dev/zero");
+      FAIL("expected a ScenarioError");
+    } catch (const ScenarioError& e) {
+      CHECK(e.where().file == "/dev/zero");
+      CHECK_THAT(e.message(), Catch::Contains(limit));
+    }
+  }
+  SECTION("a regular file one byte over") {
+    const auto path = std::filesystem::temp_directory_path() / "trackcover_oversized.yaml";
+    {
+      std::ofstream out(path, std::ios::binary);
+      const std::string line = "# " + std::string(1021, 'x') + "\n";  // 1 KiB
+      for (int i = 0; i < 16 * 1024; ++i) out << line;
+      out << "#";
+    }
+    REQUIRE(std::filesystem::file_size(path) == 16u * 1024 * 1024 + 1);
+    CHECK_THROWS_WITH(LoadScenarioFile(path.string()), Catch::Contains(limit));
+    CHECK_THROWS_WITH(trackcover::sim::ReadScenarioBytes(path.string()), Catch::Contains(limit));
+    std::filesystem::remove(path);
   }
 }

@@ -113,6 +113,9 @@ PlannerEntry GreedyPlannerEntry() {
        100.0,
        {},
        "m, final step of the local compass search around the best candidate"}};
+  entry.needs = [](const sim::Scenario& scenario, const ParamValues&) {
+    return PrecomputationNeeds{{scenario.NumSteps()}, {}};  // the world's marginals
+  };
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     GreedyOptions options;
     options.value =

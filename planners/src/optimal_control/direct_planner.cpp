@@ -13,7 +13,7 @@ void CheckDirectSize(const sim::Scenario& scenario, int steps) {
     variables += static_cast<double>(steps) * (s.dynamics.StateDim() + 2);
   }
   if (variables > sim::limits::kMaxDirectVariables) {
-    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+    throw sim::ScenarioError(ParamLocation(scenario, "steps"), "planner.params.steps",
                              "the direct NLP would have " + sim::DescribeCount(variables) +
                                  " variables (" + std::to_string(steps) + " steps x " +
                                  std::to_string(scenario.NumSensors()) +
@@ -44,7 +44,7 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.params.push_back({"tolerance",
                           ParamType::kDouble,
                           "1e-6",
-                          1e-12,
+                          Exclusive(0.0),
                           1.0,
                           {},
                           "Ipopt's convergence tolerance (tol)"});
@@ -59,6 +59,7 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
     CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
   };
+  entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     DirectSettings settings;

@@ -33,7 +33,7 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
       {"feedback_weight",
        ParamType::kDouble,
        "0.001",
-       1e-9,
+       Exclusive(0.0),
        1e6,
        {},
        "LQR control weight of the feedback that tracks the plan when contacts push a vehicle"},
@@ -55,12 +55,19 @@ int OptimalControlPlanner::PlanSteps(const sim::Scenario& scenario, const ParamV
     while (world_steps % steps != 0) --steps;
   }
   if (world_steps % steps != 0) {
-    throw sim::ScenarioError(scenario.planner.where, "planner.params.steps",
+    throw sim::ScenarioError(ParamLocation(scenario, "steps"), "planner.params.steps",
                              "steps = " + std::to_string(steps) + " must divide the world's " +
                                  std::to_string(world_steps) +
                                  " steps (each control is held for whole world steps)");
   }
   return steps;
+}
+
+PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const ParamValues& values) {
+  // Setup's tables (the planner grid's marginals and P_d fields, the world's marginals); the
+  // `init` baselines (greedy, potential) need only the world's marginals.
+  const int steps = OptimalControlPlanner::PlanSteps(scenario, values);
+  return {{steps, scenario.NumSteps()}, {steps}};
 }
 
 OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningContext& context,

@@ -83,4 +83,8 @@ class OptimalControlPlanner : public sim::Planner {
 // replan_period.
 std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners);
 
+// What vim and direct precompute: marginals at the planner grid and the world's steps, and the
+// planner grid's P_d fields.
+PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const ParamValues& values);
+
 }  // namespace trackcover::planners

@@ -47,7 +47,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.params.push_back({"initial_rho",
                           ParamType::kDouble,
                           "1e-5",
-                          1e-12,
+                          Exclusive(0.0),
                           1e6,
                           {},
                           "separation weight of the first round (small: coverage first)"});
@@ -94,6 +94,10 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
        "2: the restart runs on a second thread beside the first run instead of "
        "after it (the same plan; leave 1 where plans already run in parallel, as "
        "in montecarlo)"});
+  entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
+    OptimalControlPlanner::PlanSteps(scenario, values);
+  };
+  entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;

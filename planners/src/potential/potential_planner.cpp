@@ -265,6 +265,9 @@ PlannerEntry PotentialPlannerEntry() {
        {"hull", "fov"},
        "gap the repulsion measures: between hull surfaces, or between FoV disks (keeps FoVs "
        "apart, a soft FoV-separation constraint)"}};
+  entry.needs = [](const sim::Scenario& scenario, const ParamValues&) {
+    return PrecomputationNeeds{{scenario.NumSteps()}, {}};  // the world's marginals
+  };
   entry.make = [](const PlanningContext& context, const ParamValues& values) {
     context.WorldStepCoverage();  // shared precomputation: built here, not in Setup's time
     PotentialGains gains;

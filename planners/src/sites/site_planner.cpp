@@ -10,7 +10,7 @@ ParamDecl ControlWeightParam() {
   return {"control_weight",
           ParamType::kDouble,
           "0.001",
-          1e-9,
+          Exclusive(0.0),
           1e6,
           {},
           "LQR control weight of the drive-to-site feedback (smaller = more aggressive)"};

@@ -12,12 +12,24 @@ namespace trackcover::planners {
 
 enum class ParamType { kDouble, kInt, kBool, kChoice };
 
+// A bound of a numeric parameter: a plain number is inclusive (>= min, <= max); Exclusive(0.0)
+// says > 0, for a value that must be positive (a weight, a tolerance).
+struct ParamBound {
+  ParamBound(double bound, bool is_exclusive = false)  // NOLINT: implicit from a number
+      : value(bound), exclusive(is_exclusive) {}
+  double value;
+  bool exclusive;
+};
+inline ParamBound Exclusive(double bound) {
+  return ParamBound(bound, true);
+}
+
 struct ParamDecl {
   std::string name;
   ParamType type = ParamType::kDouble;
   std::string default_value;
-  std::optional<double> min;  // inclusive, numeric types only
-  std::optional<double> max;
+  std::optional<ParamBound> min;  // numeric types only
+  std::optional<ParamBound> max;
   std::vector<std::string> choices;  // kChoice only
   std::string doc;
 };
@@ -43,5 +55,8 @@ ParamValues ValidateParams(const std::string& planner, const std::vector<ParamDe
                            const std::vector<sim::PlannerParam>& given);
 
 std::string ToString(ParamType type);
+
+// Where parameter `name` was set (the file's line, or the command line), else the planner's.
+sim::SourceLocation ParamLocation(const sim::Scenario& scenario, const std::string& name);
 
 }  // namespace trackcover::planners

@@ -19,6 +19,12 @@ namespace limits {
 // bound on real use, with this.
 inline constexpr double kMemoryBytes = 8.0 * 1024 * 1024 * 1024;
 
+// Input limits (every file the program reads, sim/input_files.hpp).
+// Bytes of a scenario file: the largest real one, 10^5 explicit starts, is about 3 MB; yaml-cpp
+// takes ~65 bytes of memory and ~1.6 s per MB, so a 16 MiB file costs ~1 GB and ~25 s at most.
+// Read through a stream up to one byte past it, so /dev/zero or a FIFO is refused as well.
+inline constexpr double kMaxScenarioFileBytes = 16.0 * 1024 * 1024;
+
 // Scenario limits (the loader, EstimateResources and CheckScenarioResources).
 // Vehicles in one scenario: placing uniform starts and checking explicit ones compare every
 // pair, ~10^10 distance tests at 10^5 (tens of seconds); Box2D holds ~1 KB per body.
@@ -105,13 +111,20 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets 
 void CheckScenarioResources(const Scenario& scenario);
 
 // Throws ScenarioError (at time_step, or coverage.cell_size) when FastCoverage at `num_times`
-// uniform times on `threads` workers would pass the memory limit.
-void CheckMarginalTable(const Scenario& scenario, int num_times, int threads);
+// uniform times on `threads` workers (0: all cores) would pass the memory limit, or InputError
+// naming `threads_option` when it would fit on one thread and the threads' buffers are what
+// does not.
+void CheckMarginalTable(const Scenario& scenario, int num_times, int threads,
+                        const std::string& threads_option = "--threads");
 
 // Throws ScenarioError (at coverage.cell_size) when a planner's P_d fields (CoverageField, one
 // per radius) of `field_bytes` in all, beside FastCoverage at `num_times` uniform times, would
 // pass the memory limit.
 void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes);
+
+// An upper bound of the bytes of one P_d field of `radius` at `num_times` uniform times
+// (CoverageField), from the scenario's sizes alone, as the marginal table's estimate is.
+double EstimateCoverageFieldBytes(const Scenario& scenario, int num_times, double radius);
 
 // "1.5e+10" style counts and "9.3 GiB" style sizes for messages.
 std::string DescribeCount(double count);

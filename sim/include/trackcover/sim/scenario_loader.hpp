@@ -8,6 +8,10 @@
 namespace trackcover::sim {
 
 Scenario LoadScenarioFile(const std::string& path);
+// The file's bytes, read through a stream up to limits::kMaxScenarioFileBytes (resources.hpp):
+// a larger file, /dev/zero or an endless FIFO is refused (ScenarioError at the file) after
+// reading at most one byte past the limit, as is one that cannot be opened or read.
+std::string ReadScenarioBytes(const std::string& path);
 // `name` stands in for the file name in error messages.
 Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name);
 

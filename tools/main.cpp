@@ -48,7 +48,7 @@ int RunMain(int argc, char** argv) {
 }
 
 // Whatever a command printed must have reached standard output: a failed write (a full disk,
-// /dev/full, a closed pipe) is exit 1 with the reason, never a silent exit 0.
+// /dev/full) is exit 1 with the reason, never a silent exit 0.
 int FinishStandardOutput(int code) {
   errno = 0;
   const bool flushed = std::fflush(stdout) == 0;

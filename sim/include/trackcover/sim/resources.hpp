@@ -21,8 +21,9 @@ inline constexpr double kMemoryBytes = 8.0 * 1024 * 1024 * 1024;
 
 // Input limits (every file the program reads, sim/input_files.hpp).
 // Bytes of a scenario file: the largest real one, 10^5 explicit starts, is about 3 MB; yaml-cpp
-// takes ~65 bytes of memory and ~1.6 s per MB, so a 16 MiB file costs ~1 GB and ~25 s at most.
-// Read through a stream up to one byte past it, so /dev/zero or a FIFO is refused as well.
+// takes up to ~100 bytes of memory per byte (16 MiB of `- [1.5, 2.5]` lines: 1.7 GB and 19 s
+// here before the refusal). Read through a stream up to one byte past it, so /dev/zero or a
+// FIFO is refused as well.
 inline constexpr double kMaxScenarioFileBytes = 16.0 * 1024 * 1024;
 
 // Scenario limits (the loader, EstimateResources and CheckScenarioResources).

@@ -8,6 +8,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <set>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "run_steps.hpp"
 #include "trackcover/sim/output_folders.hpp"
@@ -71,10 +74,15 @@ RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader
   RootSetup setup;
   const fs::path& out = request.out;
   const fs::path journal = out / kJournalFile;
+  // Everything the run writes, each where a file can go: checked before the folder is touched.
+  std::vector<std::string> files = {kJournalFile};
+  for (const char* name : kOutputs) files.emplace_back(name);
+  for (const char* name : kPlotFiles) files.push_back(std::string("plots/") + name);
   // Another run's folder is refused before anything in it is read or touched.
   std::error_code ec;
   if (fs::is_directory(out, ec)) setup.lock.emplace(out);
   if (!request.resume) {
+    sim::CheckOutputDirectory(out, request.force, "--out", files);
     sim::MadeFolders made =
         sim::PrepareOutputDirectory(out, request.force, "--out", {kJournalFile});
     if (!setup.lock) {
@@ -96,6 +104,12 @@ RootSetup PrepareRunFolder(const MonteCarloRequest& request, const JournalHeader
     throw sim::InputError("--resume: " + out.string() + " holds no " + kJournalFile +
                           " (nothing to resume); run without --resume");
   }
+  if (!fs::is_regular_file(journal, ec)) {
+    throw sim::InputError(
+        "--resume: " + journal.string() +
+        " is not a regular file (a directory?): remove it, or choose another --out");
+  }
+  sim::CheckOutputDirectory(out, /*force=*/true, "--out", files);  // the outputs still to come
   JournalContents contents = ReadJournal(journal);
   if (!contents.header) {
     throw sim::InputError("--resume: " + journal.string() +

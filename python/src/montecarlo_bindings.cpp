@@ -8,6 +8,7 @@
 #include "trackcover/eval/condition_pool.hpp"
 #include "trackcover/eval/outputs.hpp"
 #include "trackcover/eval/run.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/sim/output_folders.hpp"
 
 namespace trackcover::python {
@@ -39,8 +40,12 @@ py::dict MonteCarlo(const sim::Scenario& base, const std::vector<std::string>& p
   header.spec.base_seed = scenario.seed;
   header.conditions = eval::ParseConditionList("", initial_conditions);
   header.num_steps = scenario.NumSteps();
-  for (const std::string& name : header.spec.planners) {
-    registry.Validate(eval::ConditionScenario(scenario, name, scenario.seed));
+  planners::PreflightOptions preflight;
+  preflight.threads = threads;
+  preflight.threads_option = "threads";
+  for (const std::string& name : header.spec.planners) {  // the checks `validate` makes
+    planners::CheckBeforeWork(registry, eval::ConditionScenario(scenario, name, scenario.seed),
+                              preflight);
   }
   eval::CheckMonteCarloSize(scenario, header, threads);
 

@@ -194,8 +194,10 @@ void BindPythonPlanner(py::module_& m) {
             p["name"] = d.name;
             p["type"] = planners::ToString(d.type);
             p["default"] = d.default_value;
-            p["min"] = d.min ? py::object(py::float_(*d.min)) : py::none();
-            p["max"] = d.max ? py::object(py::float_(*d.max)) : py::none();
+            p["min"] = d.min ? py::object(py::float_(d.min->value)) : py::none();
+            p["max"] = d.max ? py::object(py::float_(d.max->value)) : py::none();
+            p["min_exclusive"] = d.min && d.min->exclusive;
+            p["max_exclusive"] = d.max && d.max->exclusive;
             p["choices"] = d.choices;
             p["doc"] = d.doc;
             params.append(p);

@@ -5,6 +5,7 @@
 #include "bindings.hpp"
 #include "trackcover/eval/plan_report.hpp"
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/planners/preflight.hpp"
 #include "trackcover/render/frame_scene.hpp"
 #include "trackcover/render/frame_state.hpp"
 #include "trackcover/render/heatmap.hpp"
@@ -40,7 +41,10 @@ PlanResult Plan(const sim::Scenario& base, const std::string& planner,
   PlanResult result;
   result.scenario = WithPlanner(base, planner, seed, params);
   const planners::PlannerRegistry registry = MakeRegistry(python_planners);
-  registry.Validate(result.scenario);
+  planners::PreflightOptions preflight;
+  preflight.threads = threads;
+  preflight.threads_option = "threads";
+  planners::CheckBeforeWork(registry, result.scenario, preflight);
   py::gil_scoped_release release;
   const auto start = std::chrono::steady_clock::now();
   const planners::PlanningContext context(result.scenario, threads);
@@ -66,7 +70,7 @@ std::shared_ptr<Mission> Run(const sim::Scenario& base, const std::optional<std:
                           sim::DescribeBytes(sim::limits::kMemoryBytes));
   }
   const planners::PlannerRegistry registry = MakeRegistry(python_planners);
-  registry.Validate(mission->scenario);
+  planners::CheckBeforeWork(registry, mission->scenario);
   py::gil_scoped_release release;
   const planners::PlanningContext context(mission->scenario);
   std::unique_ptr<sim::Planner> made = registry.Create(context);

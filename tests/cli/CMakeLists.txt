@@ -32,6 +32,12 @@ foreach(mc_test montecarlo_determinism montecarlo_resume montecarlo_bad_input)
                    ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/${mc_test})
   set_tests_properties(cli.${mc_test} PROPERTIES TIMEOUT 300)
 endforeach()
+foreach(mc_test montecarlo_direct_threads)
+  add_test(NAME cli.${mc_test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${mc_test}.sh $<TARGET_FILE:trackcover>
+                   ${PROJECT_SOURCE_DIR}/scenarios/paper_fig4.yaml ${CMAKE_CURRENT_BINARY_DIR}/${mc_test})
+  set_tests_properties(cli.${mc_test} PROPERTIES TIMEOUT 300)
+endforeach()
 if(TRACKCOVER_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli.montecarlo_mpi
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_mpi.sh $<TARGET_FILE:trackcover>

@@ -2,8 +2,10 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
+
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <set>
 #include <tuple>
 
@@ -297,6 +299,16 @@ std::set<PairStep> NearPairs(const ControlProblem& problem, const ControlPlan& u
   return pairs;
 }
 
+// Debian's Ipopt solves its linear systems with sequential MUMPS, which keeps process-wide
+// state (its load-balancing buffers, DMUMPS_LOAD_INIT): two solves at once on two threads
+// crash it ("PB allocation in DMUMPS_LOAD_INIT"). So Ipopt runs one solve at a time in a
+// process; this lock guards that library, not data of ours, and the other planners of a
+// Monte-Carlo run keep their threads.
+std::mutex& IpoptLock() {
+  static std::mutex lock;
+  return lock;
+}
+
 }  // namespace
 
 DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initial,
@@ -321,6 +333,7 @@ DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initi
         settings.max_seconds -
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (remaining <= 0.0) break;
+    const std::lock_guard ipopt_lock(IpoptLock());
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", 0);
     app->Options()->SetStringValue("sb", "yes");

@@ -26,7 +26,6 @@ void BindPythonPlanner(py::module_& m);
 py::array_t<double> PointTable(const std::vector<std::vector<Eigen::Vector2d>>& rows);
 // Each vehicle state's first two components (its position), shape (rows, n, 2).
 py::array_t<double> PositionTable(const std::vector<std::vector<Eigen::VectorXd>>& rows);
-std::vector<double> ToVector(const py::array_t<double>& a);
 
 // The scenario with `planner` (its parameters replaced by `params` when given, or when the name
 // differs from the file's) and `seed` when given. Parameter values are written as the

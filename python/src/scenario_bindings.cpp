@@ -82,21 +82,11 @@ class CoverageQuery {
 
 }  // namespace
 
-py::array_t<double> PointTable(const std::vector<std::vector<Eigen::Vector2d>>& rows) {
-  const py::ssize_t k = static_cast<py::ssize_t>(rows.size());
-  const py::ssize_t n = k > 0 ? static_cast<py::ssize_t>(rows.front().size()) : 0;
-  py::array_t<double> out({k, n, static_cast<py::ssize_t>(2)});
-  auto o = out.mutable_unchecked<3>();
-  for (py::ssize_t a = 0; a < k; ++a) {
-    for (py::ssize_t i = 0; i < n; ++i) {
-      o(a, i, 0) = rows[a][i].x();
-      o(a, i, 1) = rows[a][i].y();
-    }
-  }
-  return out;
-}
+namespace {
 
-py::array_t<double> PositionTable(const std::vector<std::vector<Eigen::VectorXd>>& rows) {
+// rows[a][i] -> out(a, i, :) = the first two components of each entry.
+template <typename Row>
+py::array_t<double> Table(const std::vector<Row>& rows) {
   const py::ssize_t k = static_cast<py::ssize_t>(rows.size());
   const py::ssize_t n = k > 0 ? static_cast<py::ssize_t>(rows.front().size()) : 0;
   py::array_t<double> out({k, n, static_cast<py::ssize_t>(2)});
@@ -110,10 +100,14 @@ py::array_t<double> PositionTable(const std::vector<std::vector<Eigen::VectorXd>
   return out;
 }
 
-std::vector<double> ToVector(const py::array_t<double>& a) {
-  std::vector<double> out(static_cast<std::size_t>(a.size()));
-  for (py::ssize_t j = 0; j < a.size(); ++j) out[static_cast<std::size_t>(j)] = a.data()[j];
-  return out;
+}  // namespace
+
+py::array_t<double> PointTable(const std::vector<std::vector<Eigen::Vector2d>>& rows) {
+  return Table(rows);
+}
+
+py::array_t<double> PositionTable(const std::vector<std::vector<Eigen::VectorXd>>& rows) {
+  return Table(rows);
 }
 
 std::string ParamText(const py::handle& value) {

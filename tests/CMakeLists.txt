@@ -75,6 +75,7 @@ add_executable(test_coverage
   coverage/test_exact_vs_sampling.cpp
   coverage/test_fast_coverage.cpp
   coverage/test_gradients.cpp
+  coverage/test_probability_bounds.cpp
 )
 target_link_libraries(test_coverage PRIVATE trackcover::sim Catch2::Catch2WithMain
                                             trackcover_warnings)

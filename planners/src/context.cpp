@@ -47,10 +47,12 @@ const sim::CoverageField& PlanningContext::CoverageField(int steps, double r) co
   return *Shared<sim::CoverageField>(key, [&] {
     // One field per radius: a scenario of many radii adds them all up.
     const double bytes = sim::CoverageField::EstimateBytes(coverage, r);
+    const double work = sim::CoverageField::EstimateWork(coverage, r);
     {
       std::lock_guard lock(field_mutex_);
-      sim::CheckCoverageField(scenario_, steps, field_bytes_ + bytes);
+      sim::CheckCoverageField(scenario_, steps, field_bytes_ + bytes, field_work_ + work);
       field_bytes_ += bytes;
+      field_work_ += work;
     }
     return std::make_shared<const sim::CoverageField>(coverage, r, threads_);
   });

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "trackcover/sim/normal_tail.hpp"
 #include "trackcover/sim/random.hpp"
 
 namespace trackcover::sim {
@@ -49,6 +51,18 @@ double NormalQuantile(double p) {
   return x - u / (1.0 + 0.5 * x * u);
 }
 
+// A support on one side of the mean goes through normal_tail.hpp (Phi(b) - Phi(a) cancels
+// there); one that holds the mean keeps the plain formulas below.
+std::optional<normal_tail::Tail> TailOf(const ScalarDistribution& d) {
+  const double a = (d.low - d.mean) / d.sd;
+  const double b = (d.high - d.mean) / d.sd;
+  if (d.kind != DistributionKind::kTruncatedNormal || !(d.high > d.low) ||
+      !normal_tail::OneSided(a, b)) {
+    return std::nullopt;
+  }
+  return normal_tail::Tail(a, b);
+}
+
 }  // namespace
 
 ScalarDistribution ScalarDistribution::Uniform(double low, double high) {
@@ -75,6 +89,7 @@ ScalarDistribution ScalarDistribution::TruncatedNormal(double mean, double sd, d
 double ScalarDistribution::Pdf(double x) const {
   if (x < low || x > high || high <= low) return 0.0;
   if (kind == DistributionKind::kUniform) return 1.0 / (high - low);
+  if (const auto tail = TailOf(*this)) return tail->Pdf((x - mean) / sd) / sd;
   const double mass = NormalCdf((high - mean) / sd) - NormalCdf((low - mean) / sd);
   return NormalPdf((x - mean) / sd) / (sd * mass);
 }
@@ -83,6 +98,7 @@ double ScalarDistribution::Cdf(double x) const {
   if (x >= high) return 1.0;
   if (x < low) return 0.0;
   if (kind == DistributionKind::kUniform) return (x - low) / (high - low);
+  if (const auto tail = TailOf(*this)) return tail->Cdf((x - mean) / sd);
   const double c_low = NormalCdf((low - mean) / sd);
   const double mass = NormalCdf((high - mean) / sd) - c_low;
   return std::clamp((NormalCdf((x - mean) / sd) - c_low) / mass, 0.0, 1.0);
@@ -90,6 +106,7 @@ double ScalarDistribution::Cdf(double x) const {
 
 double ScalarDistribution::Mean() const {
   if (kind == DistributionKind::kUniform || high <= low) return 0.5 * (low + high);
+  if (const auto tail = TailOf(*this)) return std::clamp(mean + sd * tail->Mean(), low, high);
   const double a = (low - mean) / sd;
   const double b = (high - mean) / sd;
   const double mass = NormalCdf(b) - NormalCdf(a);
@@ -99,6 +116,7 @@ double ScalarDistribution::Mean() const {
 double ScalarDistribution::Variance() const {
   if (high <= low) return 0.0;
   if (kind == DistributionKind::kUniform) return (high - low) * (high - low) / 12.0;
+  if (const auto tail = TailOf(*this)) return sd * sd * tail->Variance();
   const double a = (low - mean) / sd;
   const double b = (high - mean) / sd;
   const double mass = NormalCdf(b) - NormalCdf(a);
@@ -109,12 +127,13 @@ double ScalarDistribution::Variance() const {
 double ScalarDistribution::Quantile(double u) const {
   if (high <= low) return low;
   if (kind == DistributionKind::kUniform) return low + u * (high - low);
+  if (const auto tail = TailOf(*this)) return std::clamp(mean + sd * tail->Quantile(u), low, high);
   const double c_low = NormalCdf((low - mean) / sd);
   const double c_high = NormalCdf((high - mean) / sd);
   const double p = c_low + u * (c_high - c_low);
   double x;
   if (p <= 0.0 || p >= 1.0 || c_high - c_low < 1e-300) {
-    x = low + u * (high - low);  // support far in a tail: the shape there is flat enough
+    x = low + u * (high - low);  // p rounded to an end of (0, 1): the shape there is flat enough
   } else {
     x = mean + sd * NormalQuantile(p);
   }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trackcover/sim/resources.hpp"
+
 namespace trackcover::sim {
 
 namespace {
@@ -93,7 +95,11 @@ PhysicsWorld::~PhysicsWorld() = default;
 
 int PhysicsWorld::SubSteps(double max_translation, double min_hull_radius) {
   const double per_substep = std::min(2.0 * min_hull_radius, 1.0);
-  return std::max(1, static_cast<int>(std::ceil(max_translation / per_substep - 1e-9)));
+  // The loader refuses a vehicle whose top speed needs more (limits::kMaxSubStepsPerStep); the
+  // clamp keeps the count an int should a step still ask for more (or for infinity).
+  const double substeps =
+      std::min(std::ceil(max_translation / per_substep - 1e-9), limits::kMaxSubStepsPerStep);
+  return std::max(1, static_cast<int>(substeps));
 }
 
 void PhysicsWorld::Advance(std::span<const Eigen::Vector2d> from, std::span<Eigen::Vector2d> to,

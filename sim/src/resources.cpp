@@ -14,6 +14,7 @@
 #include "coverage/impl.hpp"
 #include "coverage/kernel.hpp"
 #include "trackcover/sim/coverage.hpp"
+#include "trackcover/sim/vehicle.hpp"
 
 namespace trackcover::sim {
 namespace {
@@ -37,6 +38,20 @@ constexpr double kTargetStepBytes = 16 + 64;
 constexpr double kBox2dBodyBytes = 1024;
 // Above this many times the marginal table is estimated from this many evenly spaced samples.
 constexpr int kMarginalSamples = 100000;
+// Per fine-grid node of one marginal, the work besides the convolution: trimming, the coarse
+// grid's prefilter and two upsampling stages, and the disk sharpening (a few passes each).
+constexpr double kMarginalWorkPerNode = 32;
+// Multiply-adds of the coverage precomputation per second and core, measured here (the
+// belief chain and the marginals 4-5e9, the P_d fields 3e9 per unit of EstimateWork).
+constexpr double kCoverageWorkPerSecond = 4e9;
+
+double SigmaMin(const TargetModel& target) {
+  return std::sqrt(
+      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
+                   .eigenvalues()
+                   .minCoeff(),
+               0.0));
+}
 
 struct Range {
   double lo = 0.0;
@@ -112,31 +127,56 @@ double BoxNodes(const Extent& e, const GridFrame& g) {
   return AxisNodes(e.x, g.x0, g.cell, g.nodes.x()) * AxisNodes(e.y, g.y0, g.cell, g.nodes.y());
 }
 
-// Nodes of the displacement kernel of a whole interval, unclipped (convolutions are cropped to
-// the grid only after they are computed).
-Eigen::Vector2d KernelBox(const ManeuverInterval& in, double cell) {
+// Nodes of the displacement kernel of `tau` seconds into an interval (the whole interval by
+// default), unclipped (convolutions are cropped to the grid only after they are computed).
+Eigen::Vector2d KernelBox(const ManeuverInterval& in, double cell, double tau) {
   const Range vx = VelocityRange(in, true);
   const Range vy = VelocityRange(in, false);
-  return {(vx.hi - vx.lo) * in.Duration() / cell + 4.0,
-          (vy.hi - vy.lo) * in.Duration() / cell + 4.0};
+  return {(vx.hi - vx.lo) * tau / cell + 4.0, (vy.hi - vy.lo) * tau / cell + 4.0};
+}
+Eigen::Vector2d KernelBox(const ManeuverInterval& in, double cell) {
+  return KernelBox(in, cell, in.Duration());
 }
 
-// Box2D sub-steps per world step: a sub-step moves a hull at most min(its diameter, 1 m).
-// The top speed is known for the integrator models (|u| <= sqrt 2 with |u_i| <= 1); a
-// general LTI model counts one sub-step (its speed has no bound from the file alone).
+// Multiply-adds of pushing a belief box of `box_nodes` nodes through `tau` seconds of interval
+// `in` on a grid of `cell` m: ConvolveInto multiplies every coefficient with every kernel node
+// of each kernel row's non-zero run (bounded by the kernel's box), and the kernel itself costs
+// 16 deposits per heading x speed quadrature node.
+double ConvolutionWork(double box_nodes, const ManeuverInterval& in, double tau, double cell) {
+  const coverage_detail::KernelNodeCounts counts =
+      coverage_detail::KernelNodeCountsFor(in.heading, in.speed, tau, 0.5 * cell);
+  return box_nodes * KernelBox(in, cell, tau).prod() + 16.0 * counts.heading * counts.speed;
+}
+
+// The largest |p| of a start in the region (a model whose A acts on the position moves faster
+// far from the origin).
+double StartRadius(const Region& region) {
+  return std::max({std::hypot(region.x_min, region.y_min), std::hypot(region.x_min, region.y_max),
+                   std::hypot(region.x_max, region.y_min), std::hypot(region.x_max, region.y_max)});
+}
+
+bool SameModel(const VehicleDynamics& x, const VehicleDynamics& y) {
+  return x.kind == y.kind && x.a.rows() == y.a.rows() && x.a.cols() == y.a.cols() &&
+         x.b.rows() == y.b.rows() && x.b.cols() == y.b.cols() && x.a == y.a && x.b == y.b;
+}
+
+// Box2D sub-steps per world step: a sub-step moves a hull at most min(its diameter, 1 m), and a
+// vehicle moves at most its model's top speed over the horizon (TopSpeedBound: sqrt 2
+// max_speed, sqrt 2 max_accel (1 - e^{-c T}) / c, or the lti bound).
 double SubStepsPerStep(const Scenario& scenario) {
   double translation = 0.0;
   double hull = std::numeric_limits<double>::infinity();
+  const double start_radius = StartRadius(scenario.region);
+  const VehicleDynamics* previous = nullptr;  // groups share a model: compute it once
+  double speed = 0.0;
   for (const SensorSpec& s : scenario.sensors) {
     hull = std::min(hull, s.hull_radius);
     const VehicleDynamics& d = s.dynamics;
-    double speed = 0.0;
-    if (d.kind == DynamicsKind::kSingleIntegrator) {
-      speed = d.b.cwiseAbs().maxCoeff();
-    } else if (d.kind == DynamicsKind::kDoubleIntegrator && d.a(2, 2) < 0.0) {
-      speed = d.b.cwiseAbs().maxCoeff() / -d.a(2, 2);  // terminal speed max_accel / damping
+    if (!previous || !SameModel(*previous, d)) {
+      speed = TopSpeedBound(d, scenario.tf - scenario.t0, start_radius);
+      previous = &d;
     }
-    translation = std::max(translation, std::sqrt(2.0) * speed * scenario.time_step);
+    translation = std::max(translation, speed * scenario.time_step);
   }
   if (scenario.sensors.empty()) return 1.0;
   return std::max(1.0, std::ceil(translation / std::min(2.0 * hull, 1.0) - 1e-9));
@@ -157,6 +197,20 @@ std::string CellAdvice(const Scenario& scenario, const CoverageSettings& setting
              ? "raise coverage.cell_size (now " + DescribeCount(settings.cell_size) + " m)"
              : "set coverage.cell_size above the automatic " + DescribeCount(settings.cell_size) +
                    " m (min(r_min / 5, sigma_min / 3)), or shrink the region";
+}
+
+// "about 9 min on one core" for a work estimate (limits::kMaxCoverageWork's rate).
+std::string WorkTime(double work) {
+  const double seconds = work / kCoverageWorkPerSecond;
+  char text[64];
+  if (seconds < 120.0) {
+    std::snprintf(text, sizeof text, "about %.2g s on one core", seconds);
+  } else if (seconds < 7200.0) {
+    std::snprintf(text, sizeof text, "about %.2g min on one core", seconds / 60.0);
+  } else {
+    std::snprintf(text, sizeof text, "about %.2g h on one core", seconds / 3600.0);
+  }
+  return text;
 }
 
 }  // namespace
@@ -201,6 +255,10 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
     }
     const double side = std::sqrt(std::max(belief, 1.0));
     largest_conv = std::max(largest_conv, (side + kernel.x()) * (side + kernel.y()));
+    // Every interval but the last pushes its belief to the next one.
+    if (j + 1 < target.intervals.size()) {
+      r.belief_work += ConvolutionWork(belief, in, in.Duration(), grid.cell);
+    }
   }
   r.scratch_bytes_per_thread = kScratchBytesPerNode * largest_conv;
   r.belief_bytes += r.scratch_bytes_per_thread;
@@ -217,12 +275,24 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
   if (marginal_times > 0) {
     const double samples = std::min(marginal_times, static_cast<double>(kMarginalSamples));
     const double span = scenario.tf - scenario.t0;
+    // The fast path convolves on a grid `c` times coarser (CoverageModel::Build's choice):
+    // boxes and kernels have c^2 times fewer nodes each.
+    const double c = SigmaMin(target) >= 3.0 * grid.cell ? 2.0 : 1.0;
     double sum = 0.0;
+    double work = 0.0;
     for (double k = 1; k <= samples; ++k) {
-      sum += BoxNodes(ReachAt(target, scenario.t0 + span * k / samples), grid);
+      const double t = scenario.t0 + span * k / samples;
+      const double nodes = BoxNodes(ReachAt(target, t), grid);
+      sum += nodes;
+      const int j = target.IntervalAt(t);
+      const ManeuverInterval& in = target.intervals[j];
+      const double tau = std::clamp(t - in.start, 0.0, in.Duration());
+      const double coef_nodes = BoxNodes(ReachAt(target, in.start), grid) / (c * c);
+      work += ConvolutionWork(coef_nodes, in, tau, c * grid.cell) + kMarginalWorkPerNode * nodes;
     }
     r.marginal_bytes =
         marginal_times * (kMarginalOverheadBytes + kMarginalBytesPerNode * sum / samples);
+    r.marginal_work = marginal_times * work / samples;
   }
   return r;
 }
@@ -247,11 +317,7 @@ void CheckScenarioResources(const Scenario& scenario) {
                DescribeCount(limits::kMaxGridNodes) + ": " + CellAdvice(scenario, settings) +
                ", or lower coverage.margin");
   }
-  const double sigma_min = std::sqrt(
-      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scenario.target.initial_covariance)
-                   .eigenvalues()
-                   .minCoeff(),
-               0.0));
+  const double sigma_min = SigmaMin(scenario.target);
   if (!(1.5 * settings.cell_size / sigma_min <= limits::kMaxGaussianSubsamples)) {
     Refuse(scenario, "target.initial_position.covariance",
            "its smallest standard deviation, " + DescribeCount(sigma_min) + " m, is below " +
@@ -276,6 +342,13 @@ void CheckScenarioResources(const Scenario& scenario) {
                " m, more than the limit of " + DescribeCount(limits::kMaxKernelNodes) +
                ": narrow its speed or heading support, shorten it, or " +
                CellAdvice(scenario, settings));
+  }
+  if (!(r.belief_work <= limits::kMaxCoverageWork)) {
+    Refuse(scenario, CellKey(scenario),
+           "the target beliefs take about " + DescribeCount(r.belief_work) +
+               " multiply-adds to precompute, more than the limit of " +
+               DescribeCount(limits::kMaxCoverageWork) + " (" + WorkTime(r.belief_work) +
+               "): " + CellAdvice(scenario, settings));
   }
   if (!(r.belief_bytes <= limits::kMemoryBytes)) {
     Refuse(scenario, CellKey(scenario),
@@ -304,6 +377,18 @@ void CheckScenarioResources(const Scenario& scenario) {
 
 void CheckMarginalTable(const Scenario& scenario, int num_times, int threads) {
   const ResourceEstimate r = EstimateResources(scenario, 1, num_times);
+  const double work = r.belief_work + r.marginal_work;
+  if (!(work <= limits::kMaxCoverageWork)) {
+    const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+    const bool world_steps = num_times == scenario.NumSteps();
+    Refuse(scenario, world_steps ? "time_step" : CellKey(scenario),
+           "the target pdf precomputed at " + std::to_string(num_times) + " times takes about " +
+               DescribeCount(work) + " multiply-adds, more than the limit of " +
+               DescribeCount(limits::kMaxCoverageWork) + " (" + WorkTime(work) + "): " +
+               (world_steps ? "use a longer time_step (fewer steps), or "
+                            : "use fewer planner steps, or ") +
+               CellAdvice(scenario, settings));
+  }
   const double workers =
       threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());  // 0: all cores
   const double bytes =
@@ -320,8 +405,19 @@ void CheckMarginalTable(const Scenario& scenario, int num_times, int threads) {
   }
 }
 
-void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes) {
+void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes,
+                        double field_work) {
   const ResourceEstimate r = EstimateResources(scenario, 1, num_times);
+  const double work = r.belief_work + r.marginal_work + field_work;
+  if (!(work <= limits::kMaxCoverageWork)) {
+    const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
+    Refuse(scenario, CellKey(scenario),
+           "the planners' P_d fields at " + std::to_string(num_times) + " times take about " +
+               DescribeCount(field_work) + " multiply-adds beside the target pdf's " +
+               DescribeCount(r.belief_work + r.marginal_work) + ", more than the limit of " +
+               DescribeCount(limits::kMaxCoverageWork) + " in all (" + WorkTime(work) +
+               "): use fewer planner steps, or " + CellAdvice(scenario, settings));
+  }
   const double bytes = r.marginal_bytes + r.belief_bytes + field_bytes;
   if (!(bytes <= limits::kMemoryBytes)) {
     const CoverageSettings settings = CoverageSettings::FromScenario(scenario);

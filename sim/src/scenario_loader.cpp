@@ -131,6 +131,14 @@ ScalarDistribution ReadDistribution(const YamlValue& value, Quantity quantity) {
   if (is_angle && high - low > 2.0 * std::numbers::pi) {
     high_value.Fail("the heading support [" + Fmt(low) + ", " + Fmt(high) + "] is wider than 2 pi");
   }
+  if (kind == "truncated_normal" &&
+      !(std::isfinite((low - mean) / sd) && std::isfinite((high - mean) / sd))) {
+    // Any finite distance in sd is computed (normal_tail.hpp); an infinite one is not a pdf.
+    map.Required("sd").Fail(
+        "is too small for the support: (low - mean) / sd or (high - mean) "
+        "/ sd overflows, got sd = " +
+        Fmt(sd));
+  }
   map.Finish();
   return kind == "uniform" ? ScalarDistribution::Uniform(low, high)
                            : ScalarDistribution::TruncatedNormal(mean, sd, low, high);
@@ -210,19 +218,78 @@ TargetModel ReadTarget(const YamlValue& value, double t0, double tf,
   return target;
 }
 
-VehicleDynamics ReadDynamics(const YamlValue& value) {
+// What a vehicle model is checked against: the scenario's horizon, step and region, and the
+// group's hull (resources.hpp, "Vehicles").
+struct VehicleLimits {
+  double horizon = 0.0;  // tf - t0
+  double time_step = 0.0;
+  double start_radius = 0.0;  // the largest |p| of a start in the region
+  double hull_radius = 0.0;
+};
+
+// Refuses a model whose state could grow beyond what the horizon tolerates, that no feedback
+// can stabilise, or that would move too far per world step for Box2D; `a_value` is null for
+// the integrator models (their A is stable by construction), `speed_value` the key that sets
+// the top speed (max_speed, max_accel or B).
+void CheckVehicle(const VehicleDynamics& dynamics, const VehicleLimits& vehicle,
+                  const YamlValue* a_value, const YamlValue& speed_value) {
+  if (a_value) {
+    const double rate = GrowthRate(dynamics);
+    const double growth = std::exp(std::max(rate, 0.0) * vehicle.horizon);
+    if (!(growth <= limits::kMaxStateGrowth)) {
+      a_value->Fail("has an eigenvalue with real part " + DescribeCount(rate) +
+                    " 1/s: the state could grow by exp(" + DescribeCount(rate) + " x " +
+                    Fmt(vehicle.horizon) + " s) = " + DescribeCount(growth) +
+                    " over the horizon, more than the limit of " +
+                    DescribeCount(limits::kMaxStateGrowth) +
+                    " (an unstable vehicle runs away from its plan and out of Box2D's reach); "
+                    "make A stable, or shorten the horizon");
+    }
+    if (const auto mode = UnsteerableUnstableMode(dynamics)) {
+      a_value->Fail(
+          "its unstable eigenvalue " + DescribeCount(mode->real()) +
+          (mode->imag() != 0.0 ? " + " + DescribeCount(mode->imag()) + "i" : std::string()) +
+          " is out of B's reach (rank [A - lambda I, B] < nx): no input holds the vehicle "
+          "against it, and the Riccati recursion of the planners' LQR diverges along it");
+    }
+    const DiscreteDynamics discrete = Discretize(dynamics, vehicle.time_step);
+    if (!discrete.ad.allFinite() || !discrete.bd.allFinite()) {
+      a_value->Fail("its discretisation over time_step = " + Fmt(vehicle.time_step) +
+                    " s, exp([[A, B], [0, 0]] dt), is not finite");
+    }
+  }
+  // Box2D sub-steps per world step: one moves a hull at most min(its diameter, 1 m).
+  const double speed = TopSpeedBound(dynamics, vehicle.horizon, vehicle.start_radius);
+  const double per_substep = std::min(2.0 * vehicle.hull_radius, 1.0);
+  const double substeps = std::ceil(speed * vehicle.time_step / per_substep);
+  if (!(substeps <= limits::kMaxSubStepsPerStep)) {
+    speed_value.Fail("gives the vehicle a top speed of up to " + DescribeCount(speed) + " m/s, " +
+                     DescribeCount(speed * vehicle.time_step) + " m per time step of " +
+                     Fmt(vehicle.time_step) + " s: " + DescribeCount(substeps) +
+                     " Box2D sub-steps of at most " + Fmt(per_substep) +
+                     " m (min(hull diameter, 1 m)) per step, more than the limit of " +
+                     DescribeCount(limits::kMaxSubStepsPerStep) +
+                     "; make the vehicle slower, or use a shorter time_step");
+  }
+}
+
+VehicleDynamics ReadDynamics(const YamlValue& value, const VehicleLimits& vehicle) {
   YamlMap map = YamlMap::AnyKeys(value);  // keys depend on `model`
   const std::string model =
       Choice(map.Required("model"), {"single_integrator", "double_integrator", "lti"});
   VehicleDynamics dynamics;
   if (model == "single_integrator") {
     map.Restrict({"model", "max_speed"}, "for model: single_integrator");
-    dynamics = VehicleDynamics::SingleIntegrator(Positive(map.Required("max_speed")));
+    const YamlValue max_speed = map.Required("max_speed");
+    dynamics = VehicleDynamics::SingleIntegrator(Positive(max_speed));
+    CheckVehicle(dynamics, vehicle, nullptr, max_speed);
   } else if (model == "double_integrator") {
     map.Restrict({"model", "max_accel", "damping"}, "for model: double_integrator");
-    const double max_accel = Positive(map.Required("max_accel"));
+    const YamlValue max_accel_value = map.Required("max_accel");
+    const double max_accel = Positive(max_accel_value);
     const double damping = NonNegative(map.Required("damping"));
     dynamics = VehicleDynamics::DoubleIntegrator(max_accel, damping);
+    CheckVehicle(dynamics, vehicle, nullptr, max_accel_value);
   } else {
     map.Restrict({"model", "A", "B"}, "for model: lti");
     const YamlValue a_value = map.Required("A");
@@ -232,10 +299,19 @@ VehicleDynamics ReadDynamics(const YamlValue& value) {
           "numbers), got " +
           a_value.Describe());
     }
+    // Checked before the rows are read: the checks below and the planners cost nx^3.
+    if (a_value.Raw().size() > static_cast<std::size_t>(limits::kMaxStateDim)) {
+      a_value.Fail("has " + std::to_string(a_value.Raw().size()) + " rows: a state of more than " +
+                   std::to_string(limits::kMaxStateDim) +
+                   " dimensions is beyond the limit (eigenvalues, matrix exponentials and the "
+                   "planners' Riccati recursion cost nx^3 per vehicle)");
+    }
     const int nx = static_cast<int>(a_value.Raw().size());
     Eigen::MatrixXd a = a_value.AsMatrix(nx, nx);
-    Eigen::MatrixXd b = map.Required("B").AsMatrix(nx, 2);
+    const YamlValue b_value = map.Required("B");
+    Eigen::MatrixXd b = b_value.AsMatrix(nx, 2);
     dynamics = VehicleDynamics::General(std::move(a), std::move(b));
+    CheckVehicle(dynamics, vehicle, &a_value, b_value);
   }
   map.Finish();
   return dynamics;
@@ -270,7 +346,8 @@ void CheckExplicitPosition(const YamlValue& value, const Eigen::Vector2d& p, dou
   }
 }
 
-std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region) {
+std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Scenario& scenario) {
+  const Region& region = scenario.region;
   const auto groups = value.AsList();
   if (groups.empty()) value.Fail("expected a non-empty list of sensor groups");
   std::vector<SensorSpec> sensors;
@@ -298,7 +375,16 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Region& region
                    "most its diameter)");
       }
     }
-    spec.dynamics = ReadDynamics(map.Required("dynamics"));
+    VehicleLimits vehicle_limits;
+    vehicle_limits.horizon = scenario.tf - scenario.t0;
+    vehicle_limits.time_step = scenario.time_step;
+    vehicle_limits.start_radius =
+        std::max(std::hypot(region.x_min, region.y_min), std::hypot(region.x_max, region.y_max));
+    vehicle_limits.start_radius =
+        std::max({vehicle_limits.start_radius, std::hypot(region.x_min, region.y_max),
+                  std::hypot(region.x_max, region.y_min)});
+    vehicle_limits.hull_radius = spec.hull_radius;
+    spec.dynamics = ReadDynamics(map.Required("dynamics"), vehicle_limits);
 
     const YamlValue positions = map.Required("initial_positions");
     const std::string expected = "expected the string 'uniform' or a list of " +
@@ -380,7 +466,7 @@ Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name)
   ReadHorizon(located("horizon"), scenario);
   ReadTimeStep(located("time_step"), scenario);
   scenario.target = ReadTarget(located("target"), scenario.t0, scenario.tf, scenario.locations);
-  scenario.sensors = ReadSensors(located("sensors"), scenario.region);
+  scenario.sensors = ReadSensors(located("sensors"), scenario);
   scenario.planner = ReadPlanner(root.Required("planner"));
   if (const auto coverage = root.Optional("coverage")) {
     scenario.coverage = ReadCoverage(*coverage, scenario.locations);

@@ -49,3 +49,9 @@ foreach(hardening_test resource_limits output_safety)
                    ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/${hardening_test})
 endforeach()
+# Hangs and silent wrong numbers (docs/hardening.md): unstable or too fast vehicles, hours of
+# precomputation, huge coverage radii, far-tail truncated normals; every command under a timeout.
+add_test(NAME cli.no_hang
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_hang.sh $<TARGET_FILE:trackcover>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/no_hang)
+set_tests_properties(cli.no_hang PROPERTIES TIMEOUT 300)

@@ -104,3 +104,46 @@ TEST_CASE("streams are reproducible and distinct per purpose and index", "[rando
   for (int i = 0; i < 100000; ++i) sum += trackcover::sim::StandardNormal(a);
   CHECK(std::abs(sum / 100000) < 4.0 / std::sqrt(100000.0));
 }
+
+TEST_CASE("truncated normals far in a tail: pdf, CDF, moments, quantiles and samples",
+          "[distribution]") {
+  // 13-16 sd above the mean (Phi(b) - Phi(a) rounds to 0 there), the same below it, 40-42 sd
+  // out (Phi itself underflows), and 1.5-4.5 sd (where the plain difference was still exact
+  // enough): each density is a steep exponential from the end nearer the mean.
+  const ScalarDistribution far_tails[] = {
+      ScalarDistribution::TruncatedNormal(0.0, 1.0, 13.0, 16.0),
+      ScalarDistribution::TruncatedNormal(0.0, 1.0, -16.0, -13.0),
+      ScalarDistribution::TruncatedNormal(5.0, 0.5, 25.0, 26.0),
+      ScalarDistribution::TruncatedNormal(0.0, 2.0, 3.0, 9.0)};
+  std::mt19937_64 rng = trackcover::sim::MakeStream(11, trackcover::sim::kStreamSampling);
+  for (const ScalarDistribution& d : far_tails) {
+    INFO("mean " << d.mean << ", sd " << d.sd << ", support [" << d.low << ", " << d.high << "]");
+    const double near = d.low > d.mean ? d.low : d.high;
+    const double alpha = std::abs(near - d.mean) / d.sd;
+    // The density at the near end: alpha / sd times the exponential's, to O(1 / alpha^2).
+    CHECK(std::isfinite(d.Pdf(near)));
+    CHECK(d.Pdf(near) * d.sd / alpha == Approx(1.0).epsilon(2.0 / (alpha * alpha)));
+    CHECK(Integrate([&](double x) { return d.Pdf(x); }, d.low, d.high, 200000) ==
+          Approx(1.0).epsilon(1e-6));
+    const double mid = d.low + 0.37 * d.Width();
+    CHECK(d.Cdf(mid) ==
+          Approx(Integrate([&](double x) { return d.Pdf(x); }, d.low, mid, 200000)).epsilon(1e-6));
+    const double mean = Integrate([&](double x) { return x * d.Pdf(x); }, d.low, d.high, 200000);
+    const double second = Integrate([&](double x) { return (x - mean) * (x - mean) * d.Pdf(x); },
+                                    d.low, d.high, 200000);
+    CHECK(d.Mean() == Approx(mean).epsilon(1e-9));
+    CHECK(d.Variance() == Approx(second).epsilon(1e-5));
+    for (double u : {1e-9, 0.01, 0.5, 0.99, 1 - 1e-9}) {
+      CHECK(d.Cdf(d.Quantile(u)) == Approx(u).margin(1e-9));
+    }
+    constexpr int kSamples = 100000;
+    double sum = 0.0;
+    for (int s = 0; s < kSamples; ++s) {
+      const double x = d.Sample(rng);
+      REQUIRE(x >= d.low);
+      REQUIRE(x <= d.high);
+      sum += x;
+    }
+    CHECK(std::abs(sum / kSamples - d.Mean()) < 4.0 * std::sqrt(d.Variance() / kSamples));
+  }
+}

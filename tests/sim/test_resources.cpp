@@ -2,6 +2,7 @@
 // refused at the key to change, and the memory estimate bounds what is really allocated.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -127,5 +128,64 @@ TEST_CASE("resources: a planner's coverage field is estimated from above and ref
   } catch (const ScenarioError& e) {
     CHECK(e.key_path() == "region");  // paper_fig4 leaves the cell automatic
     CHECK(std::string(e.what()).find("P_d field") != std::string::npos);
+  }
+}
+
+TEST_CASE("resources: coverage precomputation work is refused up front at the key to change",
+          "[resources]") {
+  // fov_radius 0.25 makes the automatic cell 0.05 m: 1.6e8 nodes pass the grid limit, but the
+  // beliefs alone would take ~1e14 multiply-adds (hours). Both are refused at load, in ms.
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(RefusedKey(Fig5With("fov_radius: 5 ", "fov_radius: 0.25 ")) == "region");
+  CHECK(RefusedKey(ReadScenario(trackcover::testing::kPaperFig5File) +
+                   "coverage: {cell_size: 0.05}\n") == "coverage.cell_size");
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
+  try {
+    LoadScenarioText(Fig5With("fov_radius: 5 ", "fov_radius: 0.25 "), "edit.yaml");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("multiply-adds to precompute, more than the "
+                                                      "limit of 1e+12"));
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains("set coverage.cell_size above the automatic"));
+  }
+  // 0.25 m cells load (the beliefs take ~2.4e11), but their time marginals at K = 500 pass the
+  // limit: refused before FastCoverage starts, at time_step for the world's steps.
+  const auto fine = LoadScenarioText(
+      ReadScenario(trackcover::testing::kPaperFig5File) + "coverage: {cell_size: 0.25}\n",
+      "fine.yaml");
+  try {
+    trackcover::sim::CheckMarginalTable(fine, fine.NumSteps(), 1);
+    FAIL("the marginal table's work was accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key_path() == "time_step");
+    CHECK_THAT(std::string(e.what()), Catch::Contains("multiply-adds"));
+  }
+  CHECK_NOTHROW(trackcover::sim::CheckMarginalTable(fine, 50, 1));
+  // The shipped scenarios' work at K = 500 is far below the limit.
+  for (const char* name :
+       {"paper_fig4.yaml", "paper_fig5.yaml", "double_integrator.yaml", "open_field_normal.yaml"}) {
+    const auto r =
+        trackcover::sim::EstimateResources(trackcover::testing::LoadShippedScenario(name), 1, 500);
+    CHECK(r.belief_work + r.marginal_work < 0.05 * trackcover::sim::limits::kMaxCoverageWork);
+  }
+}
+
+TEST_CASE("resources: the planners' coverage fields count their work too", "[resources]") {
+  const auto scenario = Fig4Scenario();
+  const trackcover::sim::FastCoverage fast = Fig4Marginals(scenario);
+  const double r = scenario.sensors.front().fov_radius;
+  const double work = trackcover::sim::CoverageField::EstimateWork(fast, r);
+  CHECK(work > 0.0);
+  CHECK_NOTHROW(trackcover::sim::CheckCoverageField(scenario, 50, 0.0, work));
+  // vim at steps = 500 on n = 1000 (one radius): ten times the 50-time field.
+  const auto big = LoadScenarioText(Fig5With("count: 20", "count: 1000"), "n1000.yaml");
+  CHECK_NOTHROW(trackcover::sim::CheckCoverageField(big, 500, 0.0, 10.0 * work));
+  try {
+    trackcover::sim::CheckCoverageField(scenario, 50, 0.0, 2e12);
+    FAIL("2e12 multiply-adds of fields were accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key_path() == "region");
+    CHECK_THAT(std::string(e.what()), Catch::Contains("P_d fields"));
+    CHECK_THAT(std::string(e.what()), Catch::Contains("multiply-adds"));
   }
 }

@@ -701,3 +701,71 @@ TEST_CASE("InitialPositions: dense packing never overlaps; overfull regions thro
     CHECK(e.where().file == kFile);
   }
 }
+
+TEST_CASE("loader: unstable, unsteerable or too fast vehicles are refused at their key",
+          "[scenario_loader]") {
+  // The base scenario: a 20 s horizon, steps of 0.5 s, hulls of 0.5 m (group 0) and 0.25 m.
+  const std::string old_line = "dynamics: {model: single_integrator, max_speed: 10}";
+  SECTION("a state that grows beyond the limit over the horizon") {
+    CheckEdit(old_line, "dynamics: {model: lti, A: [[0.5, 0], [0, 0.5]], B: [[10, 0], [0, 10]]}",
+              22, "[[0.5", "sensors[0].dynamics.A",
+              "the state could grow by exp(0.5 x 20 s) = 2.2e+04 over the horizon, more than "
+              "the limit of 1e+03");
+    CheckEdit(old_line, "dynamics: {model: lti, A: [[1e6, 0], [0, 1e6]], B: [[1, 0], [0, 1]]}", 22,
+              "[[1e6", "sensors[0].dynamics.A", "could grow by exp(1e+06 x 20 s) = inf");
+    // A growing mode among stable ones, complex: exp(0.4 x 20) = 3e3.
+    CheckEdit(old_line,
+              "dynamics: {model: lti, A: [[-1, 0, 0], [0, 0.4, 2], [0, -2, 0.4]], B: [[1, 0], "
+              "[0, 1], [1, 1]]}",
+              22, "[[-1", "sensors[0].dynamics.A", "real part 0.4 1/s");
+  }
+  SECTION("an unstable mode no input reaches: the LQR has no finite gain") {
+    CheckEdit(old_line, "dynamics: {model: lti, A: [[0.05, 0], [0, 0]], B: [[0, 0], [0, 1]]}", 22,
+              "[[0.05", "sensors[0].dynamics.A",
+              "its unstable eigenvalue 0.05 is out of B's reach");
+  }
+  SECTION("more states than the limit") {
+    std::string rows;
+    for (int i = 0; i < 17; ++i) {
+      rows += std::string(i ? ", " : "") + "[" + std::string(i ? "0" : "-1");
+      for (int j = 1; j < 17; ++j) rows += ", 0";
+      rows += "]";
+    }
+    std::string b_rows = "[1, 0], [0, 1]";
+    for (int i = 2; i < 17; ++i) b_rows += ", [0, 0]";
+    CheckEdit(old_line, "dynamics: {model: lti, A: [" + rows + "], B: [" + b_rows + "]}", 22,
+              "[[-1", "sensors[0].dynamics.A", "has 17 rows: a state of more than 16 dimensions");
+  }
+  SECTION("a top speed Box2D would need over a million sub-steps per step for") {
+    CheckEdit("max_speed: 10}", "max_speed: 1e7}", 22, "1e7", "sensors[0].dynamics.max_speed",
+              "top speed of up to 1.41e+07 m/s");
+    CheckEdit("max_accel: 2", "max_accel: 1e6", 29, "1e6", "sensors[1].dynamics.max_accel",
+              "Box2D sub-steps of at most 0.5 m (min(hull diameter, 1 m)) per step, more than "
+              "the limit of 1e+06");
+    // Nilpotent, so it never grows, but its velocity is 1e300 per metre.
+    CheckEdit(old_line, "dynamics: {model: lti, A: [[0, 1e300], [0, 0]], B: [[1, 0], [0, 1]]}", 22,
+              "[[1, 0]", "sensors[0].dynamics.B", "top speed of up to");
+  }
+  SECTION("what stays allowed") {
+    // Growth exp(0.3 x 20) = 403, a stable oscillator, an undamped double integrator.
+    for (const char* dynamics :
+         {"dynamics: {model: lti, A: [[0.3, 0], [0, 0.3]], B: [[10, 0], [0, 10]]}",
+          "dynamics: {model: lti, A: [[0, 0, 1, 0], [0, 0, 0, 1], [-4, 0, -0.5, 0], [0, -4, 0, "
+          "-0.5]], B: [[0, 0], [0, 0], [1, 0], [0, 1]]}",
+          "dynamics: {model: double_integrator, max_accel: 3, damping: 0}",
+          "dynamics: {model: lti, A: [[0, 0], [0, 0]], B: [[0, 0], [0, 0]]}"}) {
+      INFO(dynamics);
+      CHECK_NOTHROW(LoadScenarioText(Replace(kBase, old_line, dynamics), kFile));
+    }
+  }
+}
+
+TEST_CASE("loader: a truncated normal's support lies a finite number of sd from its mean",
+          "[scenario_loader]") {
+  // 13-16 sd out is a valid pdf (normal_tail.hpp computes it); 1e320 sd is not a number.
+  CHECK_NOTHROW(LoadScenarioText(Replace(kBase, "mean: 3, sd: 1, low: 0, high: 6",
+                                         "mean: 0, sd: 1, low: 13, high: 16"),
+                                 kFile));
+  CheckEdit("mean: 3, sd: 1, low: 0", "mean: 3, sd: 1e-320, low: 0", 18, "1e-320",
+            "target.intervals[1].speed.sd", "is too small for the support");
+}

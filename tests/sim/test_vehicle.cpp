@@ -61,3 +61,37 @@ TEST_CASE("general LTI ZOH agrees with fine RK4 integration", "[vehicle]") {
   }
   CHECK((d.ad * s + d.bd * u - x).norm() < 1e-11);
 }
+
+TEST_CASE("growth rate, unsteerable modes and the top-speed bound of each model", "[vehicle]") {
+  const double horizon = 30.0, start = 500.0;
+  // Single integrator: sqrt 2 max_speed wherever it starts.
+  const VehicleDynamics single = VehicleDynamics::SingleIntegrator(10.0);
+  CHECK(GrowthRate(single) == 0.0);
+  CHECK(TopSpeedBound(single, horizon, start) == Approx(std::sqrt(2.0) * 10.0));
+  // Damped double integrator: sqrt 2 a (1 - e^{-c T}) / c, from above by about c h / 2 (the
+  // upper sum over 256 samples).
+  const VehicleDynamics damped = VehicleDynamics::DoubleIntegrator(2.0, 0.2);
+  const double terminal = std::sqrt(2.0) * 2.0 * (1.0 - std::exp(-0.2 * horizon)) / 0.2;
+  CHECK(GrowthRate(damped) == 0.0);
+  CHECK(TopSpeedBound(damped, horizon, start) >= terminal);
+  CHECK(TopSpeedBound(damped, horizon, start) <= 1.02 * terminal);
+  // Undamped: the speed grows for the whole horizon, sqrt 2 a T.
+  CHECK(TopSpeedBound(VehicleDynamics::DoubleIntegrator(2.0, 0.0), horizon, start) ==
+        Approx(std::sqrt(2.0) * 2.0 * horizon).epsilon(1e-9));
+  // A drift on the position, p' = a p + b u: |p'| <= a e^{aT} |p0| + sqrt 2 b e^{aT}.
+  Eigen::MatrixXd a = 0.1 * Eigen::MatrixXd::Identity(2, 2);
+  const VehicleDynamics drift = VehicleDynamics::General(a, 3.0 * Eigen::MatrixXd::Identity(2, 2));
+  const double growth = std::exp(0.1 * horizon);
+  CHECK(GrowthRate(drift) == Approx(0.1));
+  CHECK(TopSpeedBound(drift, horizon, start) >=
+        0.1 * growth * start + std::sqrt(2.0) * 3.0 * growth);
+  CHECK(TopSpeedBound(drift, horizon, start) <=
+        1.02 * (0.1 * growth * start + std::sqrt(2.0) * 3.0 * growth));
+  CHECK_FALSE(UnsteerableUnstableMode(drift).has_value());
+  // The same drift with B reaching only y: x runs away whatever the input.
+  Eigen::MatrixXd b_y = Eigen::MatrixXd::Zero(2, 2);
+  b_y(1, 1) = 1.0;
+  const auto mode = UnsteerableUnstableMode(VehicleDynamics::General(a, b_y));
+  REQUIRE(mode.has_value());
+  CHECK(mode->real() == Approx(0.1));
+}

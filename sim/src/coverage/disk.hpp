@@ -50,6 +50,11 @@ inline int CeilToInt(double x) {
   const int i = static_cast<int>(x);
   return i + (x > i ? 1 : 0);
 }
+// x clamped to one past [lo, hi] first: a disk far wider than the grid (a huge radius) or a
+// centre far off it gives indices beyond int, whose conversion is undefined.
+inline double IndexInRange(double x, int lo, int hi) {
+  return std::clamp(x, lo - 1.0, hi + 1.0);
+}
 
 // The edge profile for one radius: F(u(v)) and its derivative in v, v linear in d^2.
 struct EdgeProfile {
@@ -173,10 +178,12 @@ void PrefetchDisk(const Box<T>& f, const GridGeometry& g, const Eigen::Vector2d&
   const double reach = (r + 1.3 * g.cell) * inv_h;
   const double us = (s.x() - g.x0) * inv_h;
   const double vs = (s.y() - g.y0) * inv_h;
-  const int x0 = std::max(CeilToInt(us - reach), f.ix0);
-  const int x1 = std::min(FloorToInt(us + reach), f.ix0 + f.nx - 1);
-  const int y0 = std::max(CeilToInt(vs - reach), f.iy0);
-  const int y1 = std::min(FloorToInt(vs + reach), f.iy0 + f.ny - 1);
+  const int fx1 = f.ix0 + f.nx - 1;
+  const int fy1 = f.iy0 + f.ny - 1;
+  const int x0 = std::max(CeilToInt(IndexInRange(us - reach, f.ix0, fx1)), f.ix0);
+  const int x1 = std::min(FloorToInt(IndexInRange(us + reach, f.ix0, fx1)), fx1);
+  const int y0 = std::max(CeilToInt(IndexInRange(vs - reach, f.iy0, fy1)), f.iy0);
+  const int y1 = std::min(FloorToInt(IndexInRange(vs + reach, f.iy0, fy1)), fy1);
   if (x0 > x1) return;
   for (int iy = y0; iy <= y1; ++iy) {
     const T* row = f.Row(iy);
@@ -197,9 +204,10 @@ double SmoothDiskIntegral(const Box<T>& f, const GridGeometry& g, const Eigen::V
   const double us = (s.x() - g.x0) * inv_h;
   const double vs = (s.y() - g.y0) * inv_h;
   const double reach = std::sqrt(e.outer2) * inv_h;
-  const int y0 = std::max(CeilToInt(vs - reach), f.iy0);
-  const int y1 = std::min(FloorToInt(vs + reach), f.iy0 + f.ny - 1);
   const int fx1 = f.ix0 + f.nx - 1;
+  const int fy1 = f.iy0 + f.ny - 1;
+  const int y0 = std::max(CeilToInt(IndexInRange(vs - reach, f.iy0, fy1)), f.iy0);
+  const int y1 = std::min(FloorToInt(IndexInRange(vs + reach, f.iy0, fy1)), fy1);
   double core = 0.0;  // sum of f where w = 1
   EdgeSums sums;
   // Edge cells are batched so AccumulateEdge can pair them.
@@ -220,16 +228,16 @@ double SmoothDiskIntegral(const Box<T>& f, const GridGeometry& g, const Eigen::V
     const double dy2 = dy * dy;
     if (dy2 >= e.outer2) continue;
     const double half_out = std::sqrt(e.outer2 - dy2) * inv_h;
-    const int xa = std::max(CeilToInt(us - half_out), f.ix0);
-    const int xb = std::min(FloorToInt(us + half_out), fx1);
+    const int xa = std::max(CeilToInt(IndexInRange(us - half_out, f.ix0, fx1)), f.ix0);
+    const int xb = std::min(FloorToInt(IndexInRange(us + half_out, f.ix0, fx1)), fx1);
     if (xa > xb) continue;
     // Columns [ia, ib] lie strictly inside the inner circle: weight 1, no gradient.
     int ia = xb + 1;
     int ib = xb;
     if (dy2 < e.inner2) {
       const double half_in = std::sqrt(e.inner2 - dy2) * inv_h;
-      ia = std::max(FloorToInt(us - half_in) + 1, xa);
-      ib = std::min(CeilToInt(us + half_in) - 1, xb);
+      ia = std::max(FloorToInt(IndexInRange(us - half_in, xa, xb)) + 1, xa);
+      ib = std::min(CeilToInt(IndexInRange(us + half_in, xa, xb)) - 1, xb);
       if (ia > ib) {
         ia = xb + 1;
         ib = xb;

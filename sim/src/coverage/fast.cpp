@@ -79,8 +79,14 @@ double DiskPd(const coverage_detail::Box<float>& f, const GridGeometry& grid,
     if (grad) grad->setZero();
     return 0.0;
   }
-  if (method.stencils) return method.stencils->Integral(f, grid, s, grad);
-  return coverage_detail::SmoothDiskIntegral(f, grid, s, *method.edge, grad);
+  const double p = method.stencils
+                       ? method.stencils->Integral(f, grid, s, grad)
+                       : coverage_detail::SmoothDiskIntegral(f, grid, s, *method.edge, grad);
+  // A probability: the marginal is stored sharpened (f - (h^2/8) lap f, slightly negative
+  // just outside its mass) and in float, so a disk that sees only that fringe sums to ~-1e-10
+  // and one that holds all of it may pass 1 by float rounding. Only the value is clamped: the
+  // gradient stays the integral's, which the planners follow (it is ~0 wherever this acts).
+  return std::clamp(p, 0.0, 1.0);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -27,8 +28,10 @@ namespace {
 
 // Nodes beyond a marginal's box where a disk of radius r can still reach its mass: the stencil
 // reach, or the direct sum's r plus the edge half-width (coverage_disk.hpp), plus one.
-int NodeReach(double r, double cell) {
-  return static_cast<int>(std::ceil(r / cell + 0.5 * (1.0 + std::sqrt(2.0)))) + 1;
+// A double, for the estimates: a huge radius overflows an int (NodeTable runs only once the
+// estimate has passed the memory limit).
+double NodeReach(double r, double cell) {
+  return std::ceil(r / cell + 0.5 * (1.0 + std::sqrt(2.0))) + 1.0;
 }
 
 coverage_detail::Box<float> NodeTable(const FastCoverage::Data& fast,
@@ -40,7 +43,7 @@ coverage_detail::Box<float> NodeTable(const FastCoverage::Data& fast,
     return out;
   }
   // Wide disks: the direct sum at each node.
-  const int reach = NodeReach(r, fast.grid.cell);
+  const int reach = static_cast<int>(NodeReach(r, fast.grid.cell));
   out.Reset(f.ix0 - reach, f.iy0 - reach, f.nx + 2 * reach, f.ny + 2 * reach);
   const coverage_detail::EdgeProfile edge(r, fast.grid.cell);
   for (int iy = out.iy0; iy < out.iy0 + out.ny; ++iy) {
@@ -81,6 +84,11 @@ CoverageField::CoverageField(const FastCoverage& coverage, double r, int threads
   }
   const auto start = std::chrono::steady_clock::now();
   const FastCoverage::Data& fast = *coverage.data_;
+  // The tables' int extents (CheckCoverageField refuses such a field by its memory long before).
+  if (!(NodeReach(r, fast.grid.cell) <= 1e8)) {
+    throw std::invalid_argument(
+        "CoverageField: the radius spans more grid cells than a table holds");
+  }
   auto data = std::make_shared<Data>();
   data->radius = r;
   data->grid = fast.grid;
@@ -119,6 +127,21 @@ double CoverageField::EstimateBytes(const FastCoverage& coverage, double r) {
     bytes += sizeof(f) + (f.nx + pad) * (f.ny + pad) * static_cast<double>(sizeof(float));
   }
   return bytes;
+}
+
+double CoverageField::EstimateWork(const FastCoverage& coverage, double r) {
+  const FastCoverage::Data& fast = *coverage.data_;
+  // Each cell of the marginal meets each tap of the stencil (NodeValues), or each node of a
+  // table sums the cells of its disk (the direct sum, whose edge cells cost ~8 times as much
+  // per cell, as measured): about pi (r / h + edge + 1)^2 either way.
+  const double reach = r / fast.grid.cell + 0.5 * (1.0 + std::sqrt(2.0)) + 1.0;
+  const double per_cell = coverage_detail::DiskStencils::Worthwhile(r, fast.grid.cell) ? 1.0 : 8.0;
+  const double pad = 2.0 * NodeReach(r, fast.grid.cell);
+  double work = 0.0;
+  for (const auto& f : fast.marginals) {
+    if (!f.Empty()) work += (f.nx + pad) * (f.ny + pad);
+  }
+  return work * per_cell * std::numbers::pi * reach * reach;
 }
 
 void CoverageField::Prefetch(int k, const Eigen::Vector2d& s) const {

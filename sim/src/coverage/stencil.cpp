@@ -22,7 +22,9 @@ int ReachFor(double r, double cell) {
 }  // namespace
 
 bool DiskStencils::Worthwhile(double r, double cell) {
-  return r > 0.0 && ReachFor(r, cell) <= kMaxReach;
+  // In doubles: ReachFor's int would overflow for a huge radius.
+  const double edge = 0.5 * (1.0 + std::sqrt(2.0)) * cell;
+  return r > 0.0 && std::ceil((r + edge) / cell) + 1.0 <= kMaxReach;
 }
 
 DiskStencils::DiskStencils(double r, double cell)
@@ -72,6 +74,12 @@ double DiskStencils::Integral(const Box<float>& f, const GridGeometry& g, const 
   const double inv_h = 1.0 / g.cell;
   const double us = (s.x() - g.x0) * inv_h;
   const double vs = (s.y() - g.y0) * inv_h;
+  // Beyond the stencils' reach of f's box every term is 0 (and far beyond, the ints overflow).
+  if (!(us > f.ix0 - reach_ - 2.0 && us < f.ix0 + f.nx + reach_ + 1.0 &&
+        vs > f.iy0 - reach_ - 2.0 && vs < f.iy0 + f.ny + reach_ + 1.0)) {
+    if (grad) grad->setZero();
+    return 0.0;
+  }
   const int cx = FloorToInt(us);
   const int cy = FloorToInt(vs);
   // Offset within the cell on the table lattice, and the bilinear fractions.

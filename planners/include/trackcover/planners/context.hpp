@@ -63,8 +63,9 @@ class PlanningContext {
   mutable std::mutex shared_mutex_;  // guards the map and the seconds, never held while building
   mutable std::map<std::string, std::shared_ptr<SharedSlot>> shared_;
   mutable double shared_seconds_ = 0.0;
-  mutable std::mutex field_mutex_;    // guards field_bytes_
+  mutable std::mutex field_mutex_;    // guards field_bytes_ and field_work_
   mutable double field_bytes_ = 0.0;  // estimated bytes of the coverage fields built so far
+  mutable double field_work_ = 0.0;   // ... and their multiply-adds
 };
 
 }  // namespace trackcover::planners

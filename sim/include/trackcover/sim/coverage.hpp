@@ -59,7 +59,9 @@ class CoverageModel {
   // P_d for a sensor at s with radius r at time t in [T0, Tf] (eq. 14, the probability that
   // the target is in the disk at t); grad (if given) gets dP_d/ds, the exact derivative of the
   // value returned. Throws std::out_of_range for t outside [T0, Tf]; r <= 0 or a non-finite s
-  // give 0. Only mass on the grid counts (MassReport says how much left it).
+  // give 0. Only mass on the grid counts (MassReport says how much left it). In [0, 1] at any
+  // radius, in bounded time: a disk holding all the mass the target can reach answers that
+  // mass, and only nodes where the belief is not 0 are visited.
   double ExactPd(double t, const Eigen::Vector2d& s, double r,
                  Eigen::Vector2d* grad = nullptr) const;
 
@@ -93,7 +95,9 @@ class FastCoverage {
   // P_d at times[k]: the marginal integrated over the disk with a smooth edge about 2.4 cells
   // wide (docs/coverage.md). P_d is continuous in s and the gradient is exactly that of the
   // value returned (piecewise: it steps by ~1% across a 1/16-cell lattice for r up to ~10
-  // cells, whose weights are tabulated on first use). Meant for r of at least two cells.
+  // cells, whose weights are tabulated on first use). Meant for r of at least two cells. The
+  // value is clamped to [0, 1] (float rounding and the sharpened marginal's fringe move it by
+  // ~1e-10), the gradient is left as the integral's.
   double Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad = nullptr) const;
 
   // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n (one row per time), radii has n

@@ -36,6 +36,8 @@ class CoverageField {
 
   // An upper bound on MemoryBytes for `coverage` and r, before building (resource checks).
   static double EstimateBytes(const FastCoverage& coverage, double r);
+  // The multiply-adds of building it, for the same checks (limits::kMaxCoverageWork).
+  static double EstimateWork(const FastCoverage& coverage, double r);
 
   struct Data;
 

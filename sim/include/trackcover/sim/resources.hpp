@@ -29,6 +29,24 @@ inline constexpr double kMaxVehicleSubSteps = 1e10;
 // Hulls smaller than this are below what Box2D resolves (linear slop 0.005 m) and need
 // millions of sub-steps per world step (a sub-step moves a hull at most its diameter).
 inline constexpr double kMinHullRadius = 0.01;
+
+// Vehicles (the loader, at sensors[g].dynamics; vehicle.hpp computes what is compared).
+// State dimension of an lti model: the checks below, every step of every vehicle and the
+// planners' Riccati recursion (up to 1e5 iterations) cost nx^2 to nx^3; a rigid body in 3D has
+// 12 states, and 16 keep each of these under a second.
+inline constexpr int kMaxStateDim = 16;
+// State growth over the horizon, exp(max Re lambda(A) (tf - t0)): an unstable mode multiplies
+// every disturbance (a contact's push, Box2D's float rounding) by up to this much, the
+// saturated input holds such a vehicle only near its equilibrium, and once it has run out of
+// the region its state grows unchecked: A = 0.3 I over paper_fig5's 50 s (3e6) sent vehicles
+// through the walls and Box2D's sub-steps per step grew with them until the run hung. At 1e3
+// a disturbance stays within three orders of magnitude and the sub-steps within the world work.
+inline constexpr double kMaxStateGrowth = 1e3;
+// Box2D sub-steps per world step, ceil(v_max dt / min(2 h, 1 m)) with v_max the model's top
+// speed over the horizon (TopSpeedBound): each is a full Box2D step of every body (its
+// time-of-impact solver included), and the count is an int; a million per step is already
+// hours at any useful horizon.
+inline constexpr double kMaxSubStepsPerStep = 1e6;
 // World steps K = (tf - t0) / time_step: keeps K an int; the memory and work limits refuse far
 // fewer in practice.
 inline constexpr double kMaxSteps = 1e8;
@@ -47,6 +65,14 @@ inline constexpr double kMaxGaussianSubsamples = 1e4;
 // Grid cells the target may move in one interval: the kernel's offsets are ints, and 10^8
 // cells is 10^5 km at a 1 m cell, far beyond any region.
 inline constexpr double kMaxReachCells = 1e8;
+
+// Coverage precomputation work, in multiply-adds: the belief chain (CoverageModel::Build,
+// checked at load), the time marginals (FastCoverage, CheckMarginalTable) and the planners' P_d
+// fields (CoverageField, CheckCoverageField), each check adding what comes before it. They run
+// at ~4e9 a second on one core here (paper_fig5: 1.4e9 + 7.4e9 at K = 500, 2.3 s), so 1e12 is
+// about four minutes; the work grows as the cell's inverse fourth power (0.25 m cells on
+// paper_fig5: 1.2e12 at K = 500, 0.05 m (fov_radius 0.25): 1.4e14).
+inline constexpr double kMaxCoverageWork = 1e12;
 
 // Planner limits (checked by the registry's Validate, before any work).
 // NLP variables (K (nx + 2) per vehicle) Ipopt is given at most: its sparse factorisation
@@ -94,6 +120,8 @@ struct ResourceEstimate {
   double mission_bytes = 0.0;             // a mission record and its CSV text, for `num_targets`
   double marginal_bytes = 0.0;            // FastCoverage at `marginal_times` uniform times
   double scratch_bytes_per_thread = 0.0;  // one marginal builder's buffers
+  double belief_work = 0.0;    // multiply-adds of the belief chain (CoverageModel::Build)
+  double marginal_work = 0.0;  // ... of FastCoverage at `marginal_times` uniform times
 };
 
 // `num_targets` sampled tracks flown; `marginal_times` time marginals precomputed (0: none).
@@ -105,13 +133,14 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets 
 void CheckScenarioResources(const Scenario& scenario);
 
 // Throws ScenarioError (at time_step, or coverage.cell_size) when FastCoverage at `num_times`
-// uniform times on `threads` workers would pass the memory limit.
+// uniform times on `threads` workers would pass the memory or the work limit.
 void CheckMarginalTable(const Scenario& scenario, int num_times, int threads);
 
 // Throws ScenarioError (at coverage.cell_size) when a planner's P_d fields (CoverageField, one
-// per radius) of `field_bytes` in all, beside FastCoverage at `num_times` uniform times, would
-// pass the memory limit.
-void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes);
+// per radius) of `field_bytes` and `field_work` multiply-adds in all, beside FastCoverage at
+// `num_times` uniform times, would pass the memory or the work limit.
+void CheckCoverageField(const Scenario& scenario, int num_times, double field_bytes,
+                        double field_work = 0.0);
 
 // "1.5e+10" style counts and "9.3 GiB" style sizes for messages.
 std::string DescribeCount(double count);

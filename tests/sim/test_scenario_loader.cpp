@@ -823,9 +823,9 @@ TEST_CASE("loader: unstable, unsteerable or too fast vehicles are refused at the
 TEST_CASE("loader: a truncated normal's support lies a finite number of sd from its mean",
           "[scenario_loader]") {
   // 13-16 sd out is a valid pdf (normal_tail.hpp computes it); 1e320 sd is not a number.
-  CHECK_NOTHROW(LoadScenarioText(Replace(kBase, "mean: 3, sd: 1, low: 0, high: 6",
-                                         "mean: 0, sd: 1, low: 13, high: 16"),
-                                 kFile));
+  CHECK_NOTHROW(LoadScenarioText(
+      Replace(kBase, "mean: 3, sd: 1, low: 0, high: 6", "mean: 0, sd: 1, low: 13, high: 16"),
+      kFile));
   CheckEdit("mean: 3, sd: 1, low: 0", "mean: 3, sd: 1e-320, low: 0", 18, "1e-320",
             "target.intervals[1].speed.sd", "is too small for the support");
 }

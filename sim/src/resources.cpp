@@ -46,14 +46,6 @@ constexpr double kMarginalWorkPerNode = 32;
 // belief chain and the marginals 4-5e9, the P_d fields 3e9 per unit of EstimateWork).
 constexpr double kCoverageWorkPerSecond = 4e9;
 
-double SigmaMin(const TargetModel& target) {
-  return std::sqrt(
-      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
-                   .eigenvalues()
-                   .minCoeff(),
-               0.0));
-}
-
 struct Range {
   double lo = 0.0;
   double hi = 0.0;
@@ -278,7 +270,7 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
     const double span = scenario.tf - scenario.t0;
     // The fast path convolves on a grid `c` times coarser (CoverageModel::Build's choice):
     // boxes and kernels have c^2 times fewer nodes each.
-    const double c = SigmaMin(target) >= 3.0 * grid.cell ? 2.0 : 1.0;
+    const double c = coverage_detail::SigmaMin(target) >= 3.0 * grid.cell ? 2.0 : 1.0;
     double sum = 0.0;
     double work = 0.0;
     for (double k = 1; k <= samples; ++k) {
@@ -350,7 +342,7 @@ void CheckScenarioResources(const Scenario& scenario) {
                DescribeCount(limits::kMaxGridNodes) + ": " + CellAdvice(scenario, settings) +
                ", or lower coverage.margin");
   }
-  const double sigma_min = SigmaMin(scenario.target);
+  const double sigma_min = coverage_detail::SigmaMin(scenario.target);
   if (!(1.5 * settings.cell_size / sigma_min <= limits::kMaxGaussianSubsamples)) {
     Refuse(scenario, "target.initial_position.covariance",
            "its smallest standard deviation, " + DescribeCount(sigma_min) + " m, is below " +

@@ -1,5 +1,8 @@
 #pragma once
 // What CoverageModel and FastCoverage share: the immutable beliefs and their splines.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "coverage/box.hpp"
@@ -22,6 +25,16 @@ struct CoverageModel::Impl {
 };
 
 namespace coverage_detail {
+
+// The smallest standard deviation of the target's start, sqrt of the covariance's smallest
+// eigenvalue: it sets the belief grid's cell and the start's cell averaging.
+inline double SigmaMin(const TargetModel& target) {
+  return std::sqrt(
+      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
+                   .eigenvalues()
+                   .minCoeff(),
+               0.0));
+}
 
 // Which interval holds t ((t_j, t_{j+1}] semantics, T0 in the first) and tau = t - t_j;
 // throws std::out_of_range outside [T0, Tf].

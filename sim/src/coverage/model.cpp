@@ -16,14 +16,6 @@
 namespace trackcover::sim {
 namespace {
 
-double SigmaMin(const TargetModel& target) {
-  return std::sqrt(
-      std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(target.initial_covariance)
-                   .eigenvalues()
-                   .minCoeff(),
-               0.0));
-}
-
 // Relative absolute sum of spline coefficients the fast path may drop at box borders.
 constexpr double kFastCoefBudget = 1e-10;
 
@@ -39,7 +31,7 @@ CoverageSettings CoverageSettings::FromScenario(const Scenario& scenario) {
   }
   // Five cells per radius keep the fast path's 2.4-cell disk edge well inside the disk;
   // three per standard deviation keep the spline interpolation of f_X1 at ~1e-4.
-  const double by_sigma = SigmaMin(scenario.target) / 3.0;
+  const double by_sigma = coverage_detail::SigmaMin(scenario.target) / 3.0;
   s.cell_size = r_min > 0.0 ? std::min(r_min / 5.0, by_sigma) : by_sigma;
   s.margin =
       std::max(4.0 * r_max, 0.1 * std::max(scenario.region.Width(), scenario.region.Height()));
@@ -84,7 +76,7 @@ CoverageModel CoverageModel::Build(const TargetModel& target, const Region& regi
     impl->beliefs.push_back(coverage_detail::ToDensityGrid(g, std::move(values)));
   }
 
-  const double sigma = SigmaMin(target);
+  const double sigma = coverage_detail::SigmaMin(target);
   impl->exact_node_spacing = settings.exact_node_spacing > 0.0 ? settings.exact_node_spacing
                                                                : std::max(g.cell, 0.7 * sigma);
   impl->coarsening = settings.fast_coarsening > 0 ? std::min(settings.fast_coarsening, 2)

@@ -8,6 +8,7 @@
 
 #include "trackcover/sim/events.hpp"
 #include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_belief.hpp"
 
 namespace trackcover::sim {
 
@@ -17,6 +18,11 @@ struct Observation {
   double time = 0.0;  // t_step
   std::span<const Eigen::VectorXd> vehicle_states;
   std::span<const DetectionEvent> detections_so_far;
+  // Every sensor's report at the end of the previous step (empty at step 0), and the posterior
+  // over each target learnt from every report so far (empty when the world keeps no belief).
+  std::span<const Look> last_looks;
+  std::span<const TargetBelief> beliefs;
+  bool new_detection = false;  // some sensor reported a detection at the end of the last step
 };
 
 // What a planner says about its own planning, for plan.json and benchmark logs.

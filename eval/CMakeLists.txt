@@ -2,6 +2,7 @@
 # worker pool and the transport between ranks). Depends on sim and planners.
 add_library(trackcover_eval
   src/montecarlo.cpp
+  src/closed_loop.cpp
   src/tracks.cpp
   src/summary.cpp
   src/journal.cpp
@@ -12,6 +13,7 @@ add_library(trackcover_eval
   src/run_request.cpp
   src/run.cpp
   src/outputs.cpp
+  src/detection_outputs.cpp
   src/plots.cpp
   src/plan_report.cpp
 )

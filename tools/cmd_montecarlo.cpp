@@ -51,6 +51,7 @@ void RunCommand(const MonteCarloOptions& options) {
   request.scenario_hash = eval::Fnv1a64(sim::ReadScenarioBytes(options.file));
   request.scenario_file = options.file;
   request.planners = eval::ParsePlannerList(options.planners, registry);
+  request.loop = eval::ParseLoopMode(options.loop);
   request.num_conditions = options.conditions;
   request.num_targets = options.targets;
   request.conditions = eval::ParseConditionList(options.subset, options.conditions);

@@ -187,6 +187,12 @@ CLI::App* AddMonteCarlo(CLI::App& app, MonteCarloOptions& o, Conversions& conver
   conversions.Seed(*cmd, o.seed, "base seed S (default: the scenario's seed)");
   AddValue(*cmd, "--conditions", o.subset,
            "evaluate only these condition indices, e.g. 0-9,17 (default: all N)");
+  AddValue(*cmd, "--loop", o.loop,
+           "open: each planner flown once per condition and measured against the M tracks; "
+           "closed: one mission per track, the planner reacting to the sensors' reports "
+           "(labelled NAME:closed); both")
+      ->capture_default_str()
+      ->type_name("open|closed|both");
   conversions.Int(*cmd, "--threads", o.threads, 0, 4096,
                   "worker threads per process (default: the cores, shared among the MPI ranks "
                   "on a node); results do not depend on it");
@@ -299,6 +305,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   } else if (montecarlo_cmd->parsed()) {
     if (montecarlo.resume && montecarlo.force) {
       return Refuse("--resume continues a run and --force starts one over: pick one");
+    }
+    if (montecarlo.loop != "open" && montecarlo.loop != "closed" && montecarlo.loop != "both") {
+      return Refuse("--loop: expected open, closed or both, got " + Quote(montecarlo.loop));
     }
     parsed.command = montecarlo;
   } else if (plan_cmd->parsed()) {

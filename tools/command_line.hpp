@@ -48,6 +48,7 @@ struct MonteCarloOptions {
   int targets = 1000;
   std::optional<std::uint64_t> seed;
   std::string subset;
+  std::string loop = "open";  // open, closed or both (checked when parsed)
   int threads = 0;
   std::string out;
   bool resume = false;

@@ -148,6 +148,10 @@ std::string EncodeCondition(const ConditionOutcome& outcome) {
     w.U64s(p.counts.inside);
     w.U64s(p.counts.detected);
     w.U64s(p.counts.excess);
+    w.U64s(p.detections.first_report);
+    w.U64s(p.detections.kept_steps);
+    w.U64(p.detections.flights);
+    w.U64(p.detections.false_detections);
   }
   return w.Take();
 }
@@ -173,6 +177,10 @@ ConditionOutcome DecodeCondition(std::string_view payload) {
     p.counts.inside = r.U64s();
     p.counts.detected = r.U64s();
     p.counts.excess = r.U64s();
+    p.detections.first_report = r.U64s();
+    p.detections.kept_steps = r.U64s();
+    p.detections.flights = r.U64();
+    p.detections.false_detections = r.U64();
     outcome.planners.push_back(std::move(p));
   }
   if (!r.AtEnd()) throw std::runtime_error("condition record: trailing bytes");

@@ -104,7 +104,14 @@ std::string ReportMarkdown(const sim::Scenario& scenario, const JournalHeader& h
          std::to_string(spec.num_targets) +
          " sampled target tracks and the planners' randomness. Every planner flies each "
          "condition once with no target (all of them ignore detections), and the flown "
-         "trajectories are measured against the condition's tracks.\n\n";
+         "trajectories are measured against the condition's tracks.";
+  if (LoopOf(spec.planners) != LoopMode::kOpen) {
+    out +=
+        " A planner labelled NAME:closed flies in the closed loop instead, reacting to the "
+        "sensors' reports: each track is its own mission with that target in the world, and its "
+        "figures are over the missions (J and sum_i P_d their means under the prior).";
+  }
+  out += "\n\n";
   out += "```sh\n" + command + "\n```\n\n";
   out += "Mean ± SD over the conditions:\n\n";
   out +=
@@ -143,6 +150,7 @@ std::string ReportMarkdown(const sim::Scenario& scenario, const JournalHeader& h
   out += "Figures: `fig8.png` (mean and mean ± 3 SD over the conditions), `fig7.png` (condition " +
          std::to_string(header.conditions.empty() ? 0 : header.conditions.front()) +
          " alone). Data: `pd_vs_time.csv`, `per_condition.csv`, `summary.json`.\n";
+  out += DetectionsMarkdown(scenario, summaries);
   return out;
 }
 
@@ -166,9 +174,15 @@ std::string SummaryJson(const sim::Scenario& scenario, const JournalHeader& head
   json.Add("steps", header.num_steps);
   json.Add("t0", scenario.t0);
   json.Add("tf", scenario.tf);
+  json.Add("loop", LoopModeName(LoopOf(spec.planners)));
   json.Add("motion",
            "shared: each (condition, planner) flown once with no target, then measured against "
            "the condition's tracks (planners ignore detections)");
+  if (LoopOf(spec.planners) != LoopMode::kOpen) {
+    json.Add("closed_loop_motion",
+             "NAME:closed: each (condition, track) flown as its own mission with that target in "
+             "the world, the planner reacting to the sensors' reports");
+  }
   // One line per planner, so a diff shows which planner changed.
   std::string per_planner = "{";
   for (std::size_t p = 0; p < summaries.size(); ++p) {
@@ -181,6 +195,8 @@ std::string SummaryJson(const sim::Scenario& scenario, const JournalHeader& head
     o.Add("track_detection_mean", s.track_detection_final.mean);
     o.Add("track_detection_sd", s.track_detection_final.sd);
     o.Add("overcount_mean", s.overcount_average.mean);
+    o.Add("loop", ParseLabel(s.planner).closed ? "closed" : "open");
+    AddReportKeys(o, scenario, s.reports);
     o.Add("overlap_conditions", s.overlap_conditions);
     o.Add("max_separation_violation", s.max_separation_violation);
     o.Add("plan_seconds_mean", s.plan_seconds_mean);

@@ -99,6 +99,67 @@ void RunGnuplot(const fs::path& plots, const std::string& script, const fs::path
   }
 }
 
+// fig_loop: every label's reported and inside fractions; a planner's open and closed labels share
+// its colour, the open one dashed.
+void BuildLoopPlot(const fs::path& plots, const sim::Scenario& scenario,
+                   const JournalHeader& header, const std::vector<PlannerSummary>& summaries,
+                   MonteCarloPlots& out) {
+  const std::vector<std::string>& labels = header.spec.planners;
+  std::vector<std::string> bases;
+  std::string names, colors, dashes;
+  for (std::size_t p = 0; p < labels.size(); ++p) {
+    const PlannerLabel label = ParseLabel(labels[p]);
+    auto at = std::find(bases.begin(), bases.end(), label.planner);
+    if (at == bases.end()) at = bases.insert(bases.end(), label.planner);
+    const std::size_t color = static_cast<std::size_t>(at - bases.begin());
+    names += (p > 0 ? " " : "") + labels[p];
+    colors += std::string(p > 0 ? " " : "") + kColors[color % std::size(kColors)];
+    dashes += std::string(p > 0 ? " " : "") + (label.closed ? "1" : "2");
+  }
+  out.loop_csv = sim::BuildOutput(plots / "fig_loop.csv", [&] {
+    std::string data = "# t";
+    for (const std::string& p : labels) data += "," + p + "_reported," + p + "_inside";
+    data += "\n";
+    for (int k = 0; k < header.num_steps; ++k) {
+      data += FormatNumber(scenario.TimeAt(k + 1));
+      for (const PlannerSummary& s : summaries) {
+        AppendCells(data, {s.reports.reported.mean[k], s.instant.mean[k]});
+      }
+      data += "\n";
+    }
+    return data;
+  });
+  out.loop_gp =
+      "# Open against closed loop, written by trackcover montecarlo from fig_loop.csv.\n"
+      "# Run here with `gnuplot fig_loop.gp` to redraw ../fig_loop.png.\n" +
+      Preamble("fig_loop.png", 1400, 560) + "names = " + GnuplotQuote(names) +
+      "\ncolors = " + GnuplotQuote(colors) + "\ndashes = " + GnuplotQuote(dashes) +
+      "\nn = words(names)\n"
+      "set xrange [" +
+      FormatNumber(scenario.t0) + ":" + FormatNumber(scenario.tf) +
+      "]\n"
+      "set multiplot layout 1,2 title " +
+      GnuplotQuote(sim::OneLine(scenario.name) + ": open loop (dashed) and closed loop (solid), " +
+                   "mean over " + std::to_string(header.conditions.size()) +
+                   " initial conditions, " + std::to_string(header.spec.num_targets) +
+                   " targets each") +
+      "\n"
+      "set xlabel 't (s)'\n"
+      "set yrange [0:1]\n"
+      "set ylabel 'fraction of targets a sensor reported in (T0, t]'\n"
+      "set title 'detection by t'\n"
+      "set key bottom right\n"
+      "plot for [i=1:n] 'fig_loop.csv' using 1:(column(2*i)) with lines lw 2 "
+      "dt int(word(dashes,i)) lc rgb word(colors,i) title word(names,i)\n"
+      "set ylabel 'fraction of targets inside some FoV at t'\n"
+      "set title 'keeping the target in view'\n"
+      "set yrange [0:*]\n"
+      "set key top right\n"
+      "plot for [i=1:n] 'fig_loop.csv' using 1:(column(2*i+1)) with lines lw 2 "
+      "dt int(word(dashes,i)) lc rgb word(colors,i) title word(names,i)\n"
+      "unset multiplot\n";
+}
+
 }  // namespace
 
 void CheckGnuplotAvailable() {
@@ -215,20 +276,28 @@ MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& s
       "plot for [i=1:n] 'fig7.csv' using 1:(column(3*i+1)) with lines lw 2 lc rgb "
       "word(colors,i) title word(names,i)\n"
       "unset multiplot\n";
+  if (LoopOf(planners) != LoopMode::kOpen) BuildLoopPlot(plots, scenario, header, summaries, out);
   return out;
 }
 
 void WriteMonteCarloPlots(const fs::path& dir, const MonteCarloPlots& plots) {
   const fs::path plots_dir = dir / "plots";
-  sim::MadeFolders made =
-      sim::MakeFolders(plots_dir, {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"});
+  const bool loop = !plots.loop_gp.empty();
+  std::vector<std::string> files = {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"};
+  if (loop) files.insert(files.end(), {"fig_loop.csv", "fig_loop.gp"});
+  sim::MadeFolders made = sim::MakeFolders(plots_dir, files);
   sim::WriteFileAtomically(plots_dir / "fig8.csv", plots.fig8_csv);
   sim::WriteFileAtomically(plots_dir / "fig8.gp", plots.fig8_gp);
   sim::WriteFileAtomically(plots_dir / "fig7.csv", plots.fig7_csv);
   sim::WriteFileAtomically(plots_dir / "fig7.gp", plots.fig7_gp);
+  if (loop) {
+    sim::WriteFileAtomically(plots_dir / "fig_loop.csv", plots.loop_csv);
+    sim::WriteFileAtomically(plots_dir / "fig_loop.gp", plots.loop_gp);
+  }
   made.Keep();
   RunGnuplot(plots_dir, "fig8.gp", dir / "fig8.png");
   RunGnuplot(plots_dir, "fig7.gp", dir / "fig7.png");
+  if (loop) RunGnuplot(plots_dir, "fig_loop.gp", dir / "fig_loop.png");
 }
 
 }  // namespace trackcover::eval

@@ -29,7 +29,7 @@ JournalHeader MakeHeader(const MonteCarloRequest& request) {
   JournalHeader header;
   header.scenario_name = request.scenario.name;
   header.scenario_hash = request.scenario_hash;
-  header.spec.planners = request.planners;
+  header.spec.planners = LoopLabels(request.planners, request.loop);
   header.spec.num_conditions = request.num_conditions;
   header.spec.num_targets = request.num_targets;
   header.spec.base_seed = request.scenario.seed;
@@ -45,7 +45,7 @@ JournalHeader MakeHeader(const MonteCarloRequest& request) {
 // Words a shell would split or expand (a space, a quote, a '$' in the path) are quoted.
 std::string CanonicalCommand(const MonteCarloRequest& request, const JournalHeader& header) {
   std::string planners;
-  for (const std::string& p : header.spec.planners) planners += (planners.empty() ? "" : ",") + p;
+  for (const std::string& p : request.planners) planners += (planners.empty() ? "" : ",") + p;
   std::string command = "trackcover montecarlo " + sim::ShellWord(request.scenario_file) +
                         " --planners " + sim::ShellWord(planners) + " --initial-conditions " +
                         std::to_string(header.spec.num_conditions) + " --targets " +
@@ -54,6 +54,7 @@ std::string CanonicalCommand(const MonteCarloRequest& request, const JournalHead
   if (!request.conditions_text.empty()) {
     command += " --conditions " + sim::ShellWord(request.conditions_text);
   }
+  if (request.loop != LoopMode::kOpen) command += " --loop " + LoopModeName(request.loop);
   return command;
 }
 
@@ -156,6 +157,8 @@ void WriteOutputs(const MonteCarloRequest& request, const JournalHeader& header,
       sim::BuildOutput(out / "pd_vs_time.csv", [&] { return PdVsTimeCsv(scenario, summaries); });
   const std::string per_condition = sim::BuildOutput(
       out / "per_condition.csv", [&] { return PerConditionCsv(header.spec, outcomes); });
+  const std::string detections = sim::BuildOutput(
+      out / "detections.csv", [&] { return DetectionsCsv(scenario, header.spec, outcomes); });
   const std::string report = sim::BuildOutput(out / "report.md", [&] {
     return ReportMarkdown(scenario, header, summaries, CanonicalCommand(request, header));
   });
@@ -165,6 +168,7 @@ void WriteOutputs(const MonteCarloRequest& request, const JournalHeader& header,
                     : MonteCarloPlots{};
   sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
   sim::WriteFileAtomically(out / "per_condition.csv", per_condition);
+  sim::WriteFileAtomically(out / "detections.csv", detections);
   sim::WriteFileAtomically(out / "report.md", report);
   if (request.plots) WriteMonteCarloPlots(out, plots);
   timing.output_seconds += SecondsSince(output_start);
@@ -188,8 +192,8 @@ MonteCarloResult RunMonteCarlo(const MonteCarloRequest& request,
   // Bad parameters, sizes and starts exit 2 up front, with the checks `validate` makes.
   planners::PreflightOptions preflight;
   preflight.threads = request.threads;
-  for (const std::string& name : header.spec.planners) {
-    planners::CheckBeforeWork(registry, ConditionScenario(scenario, name, scenario.seed),
+  for (const std::string& label : header.spec.planners) {
+    planners::CheckBeforeWork(registry, LabelScenario(scenario, registry, label, scenario.seed),
                               preflight);
   }
   CheckMonteCarloSize(scenario, header, request.threads);

@@ -22,9 +22,11 @@ namespace fs = std::filesystem;
 
 // Everything a run writes besides the journal (DIR and DIR/plots): --force removes these,
 // --resume removes their leftover temporaries.
-constexpr const char* kOutputs[] = {"pd_vs_time.csv", "per_condition.csv", "summary.json",
-                                    "report.md",      "fig8.png",          "fig7.png"};
-constexpr const char* kPlotFiles[] = {"fig8.csv", "fig8.gp", "fig7.csv", "fig7.gp"};
+constexpr const char* kOutputs[] = {"pd_vs_time.csv", "per_condition.csv", "detections.csv",
+                                    "summary.json",   "report.md",         "fig8.png",
+                                    "fig7.png",       "fig_loop.png"};
+constexpr const char* kPlotFiles[] = {"fig8.csv", "fig8.gp",      "fig7.csv",
+                                      "fig7.gp",  "fig_loop.csv", "fig_loop.gp"};
 
 bool IsLeftover(const std::string& name) {
   return name.find(".tmp.") != std::string::npos ||

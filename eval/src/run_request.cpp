@@ -96,8 +96,21 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
                           sim::DescribeCount(limits::kMaxTrackSteps) +
                           ": use fewer --targets or --initial-conditions");
   }
+  double closed = 0.0;
+  for (const std::string& label : header.spec.planners) closed += ParseLabel(label).closed;
+  const double mission_steps = conditions * closed * targets * steps;
+  if (mission_steps > limits::kMaxMissionSteps) {
+    throw sim::InputError("--targets: " + sim::DescribeCount(conditions) + " conditions x " +
+                          sim::DescribeCount(closed) + " closed-loop planners x " +
+                          sim::DescribeCount(targets) + " missions x " + sim::DescribeCount(steps) +
+                          " steps = " + sim::DescribeCount(mission_steps) +
+                          " world steps, more than the limit of " +
+                          sim::DescribeCount(limits::kMaxMissionSteps) +
+                          ": use fewer --targets or --initial-conditions");
+  }
   const double bytes = workers * (steps + 1) * targets * limits::kTrackStepBytes +
-                       conditions * planners * steps * limits::kOutcomeStepBytes;
+                       conditions * planners * steps * limits::kOutcomeStepBytes +
+                       conditions * planners * targets * limits::kOutcomeTargetBytes;
   if (bytes > limits::kMemoryBytes) {
     throw sim::InputError("--targets: " + sim::DescribeCount(workers) + " workers x " +
                           sim::DescribeCount(targets) + " tracks x " +

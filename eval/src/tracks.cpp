@@ -11,15 +11,19 @@
 
 namespace trackcover::eval {
 
+sim::TargetTrack ConditionTrack(const sim::Scenario& scenario, std::uint64_t seed, int m) {
+  std::mt19937_64 rng =
+      sim::MakeStream(seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m));
+  return sim::SampleTrack(scenario.target, rng);
+}
+
 TrackPositions SampleTrackPositions(const sim::Scenario& scenario, std::uint64_t seed,
                                     int num_targets) {
   const int steps = scenario.NumSteps();
   TrackPositions positions(steps + 1, std::vector<Eigen::Vector2d>(num_targets));
   std::vector<Eigen::Vector2d> unit;
   for (int m = 0; m < num_targets; ++m) {
-    std::mt19937_64 rng =
-        sim::MakeStream(seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m));
-    const sim::TargetTrack track = sim::SampleTrack(scenario.target, rng);
+    const sim::TargetTrack track = ConditionTrack(scenario, seed, m);
     // TargetTrack::PositionAt's arithmetic at the world's times, with each segment's cos/sin
     // taken once instead of per step (they dominate otherwise): the same bits as sim::World,
     // which tests/montecarlo/test_shared_motion.cpp checks.
@@ -40,7 +44,8 @@ TrackPositions SampleTrackPositions(const sim::Scenario& scenario, std::uint64_t
 }
 
 TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors,
-                        const std::vector<double>& radii, const TrackPositions& targets) {
+                        const std::vector<double>& radii, const TrackPositions& targets,
+                        DetectionRecord* record) {
   if (sensors.size() != targets.size() || sensors.empty()) {
     throw std::invalid_argument("CountTracks: sensor and target rows differ");
   }
@@ -57,6 +62,8 @@ TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors
   counts.detected.assign(steps, 0);
   counts.excess.assign(steps, 0);
   std::vector<char> seen(num_targets, 0);
+  std::vector<std::uint64_t> first(record != nullptr ? num_targets : 0, 0);
+  std::vector<std::uint64_t> kept(first.size(), 0);
   std::uint64_t detected = 0;
   std::vector<int> order(n);
   std::vector<double> sorted_x(n);
@@ -83,12 +90,19 @@ TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors
         if (!seen[m]) {
           seen[m] = 1;
           ++detected;
+          if (record != nullptr) first[m] = static_cast<std::uint64_t>(k);
+        } else if (record != nullptr) {
+          ++kept[m];
         }
       }
     }
     counts.inside[k - 1] = inside;
     counts.detected[k - 1] = detected;
     counts.excess[k - 1] = excess;
+  }
+  if (record != nullptr) {
+    record->first_report = std::move(first);
+    record->kept_steps = std::move(kept);
   }
   return counts;
 }

@@ -27,6 +27,9 @@ class GreedyPlanner : public sim::Planner {
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
   sim::PlanReport Report() const override { return report_; }
+  std::unique_ptr<sim::Planner> Clone() const override {
+    return std::make_unique<GreedyPlanner>(*this);
+  }
 
   const GreedyPlacement& Placement() const { return placement_; }
   const std::vector<Eigen::Vector2d>& AssignedSites() const { return assigned_sites_; }

@@ -46,6 +46,9 @@ class OptimalControlPlanner : public sim::Planner {
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
   sim::PlanReport Report() const override { return report_; }
+  std::unique_ptr<sim::Planner> Clone() const override {
+    return std::make_unique<OptimalControlPlanner>(*this);
+  }
 
  private:
   // The `init` baseline (nullptr for zero), made before Setup's clock starts: making it builds

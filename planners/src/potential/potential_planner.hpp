@@ -25,6 +25,7 @@
 // of it; a vehicle whose momentum alone would break that brakes at full control instead. This
 // is the discrete-time form of Ge & Cui's velocity-dependent repulsion.
 #include <Eigen/Core>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ class PotentialPlanner : public sim::Planner {
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
+  std::unique_ptr<sim::Planner> Clone() const override {
+    return std::make_unique<PotentialPlanner>(*this);
+  }
 
  private:
   Eigen::Vector2d Attraction(int vehicle, int time_index, const Eigen::VectorXd& state) const;

@@ -5,6 +5,7 @@
 // vehicle pushed off by a contact still arrives).
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ class SitePlanner : public sim::Planner {
              std::span<const Eigen::VectorXd> initial_states) override;
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
+  std::unique_ptr<sim::Planner> Clone() const override {
+    return std::make_unique<SitePlanner>(*this);
+  }
   const std::vector<Eigen::Vector2d>& AssignedSites() const { return assigned_sites_; }
 
  private:

@@ -22,7 +22,9 @@ std::uint64_t Fnv1a64(std::string_view bytes);
 
 // What must match for --resume to continue a journal.
 struct JournalHeader {
-  std::string format = "trackcover-montecarlo-1";
+  // -2: condition records hold each planner's DetectionRecord (issue 20); a -1 journal is
+  // refused by --resume as a different run.
+  std::string format = "trackcover-montecarlo-2";
   std::string scenario_name;
   std::uint64_t scenario_hash = 0;  // Fnv1a64 of the scenario file's bytes
   MonteCarloSpec spec;

@@ -1,22 +1,46 @@
 #pragma once
-// Section V's Monte-Carlo evaluation: N random initial conditions x every chosen planner. Each
-// (condition, planner) is flown once with no target (FlyPlan): every shipped planner ignores
-// detections, so the vehicles' motion does not depend on the target, and the same flown
-// positions are then measured against the condition's M sampled tracks. docs/montecarlo.md
-// gives the design and the proof that this equals flying the world with the targets in it.
+// Section V's Monte-Carlo evaluation: N random initial conditions x every chosen planner. In the
+// open loop each (condition, planner) is flown once with no target (FlyPlan): a planner in the
+// open loop ignores detections, so the vehicles' motion does not depend on the target, and the
+// same flown positions are then measured against the condition's M sampled tracks
+// (docs/montecarlo.md gives the proof that this equals flying the world with the targets in
+// it). In the closed loop the planner reacts to the sensors' reports, so each (condition, track)
+// is flown as its own mission with that track in the world (docs/closed-loop-montecarlo.md).
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trackcover/planners/context.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_model.hpp"
 
 namespace trackcover::eval {
 
+// --loop: which loops every planner is evaluated in.
+enum class LoopMode { kOpen, kClosed, kBoth };
+
+// A planner of the run is a label: NAME (the registry's planner NAME in the open loop) or
+// NAME:closed (the same planner in the closed loop, one mission per track).
+inline constexpr std::string_view kClosedSuffix = ":closed";
+struct PlannerLabel {
+  std::string planner;  // the registry name
+  bool closed = false;
+};
+PlannerLabel ParseLabel(const std::string& label);
+// The labels of `planners` under `mode`, in output order; with both, NAME then NAME:closed.
+std::vector<std::string> LoopLabels(const std::vector<std::string>& planners, LoopMode mode);
+// The mode whose LoopLabels `labels` are: open with no closed label, closed with only closed ones.
+LoopMode LoopOf(const std::vector<std::string>& labels);
+// "open", "closed" or "both"; anything else throws sim::InputError naming `option`.
+LoopMode ParseLoopMode(const std::string& text, const std::string& option = "--loop");
+std::string LoopModeName(LoopMode mode);
+
 struct MonteCarloSpec {
-  std::vector<std::string> planners;  // registry names, in output order
+  std::vector<std::string> planners;  // labels (ParseLabel), in output order
   int num_conditions = 100;           // N
   int num_targets = 1000;             // M sampled tracks per condition
   std::uint64_t base_seed = 1;
@@ -31,8 +55,18 @@ std::uint64_t ConditionSeed(std::uint64_t base_seed, int condition);
 sim::Scenario ConditionScenario(const sim::Scenario& base, const std::string& planner,
                                 std::uint64_t seed);
 
-// positions[k][m] at t_0 .. t_K of tracks m = 0 .. M-1, drawn exactly as sim::RunMission draws
-// them: track m from MakeStream(seed, kStreamTargetTrack, m).
+// The scenario `label` flies in condition `seed`: ConditionScenario for its planner and, when
+// the planner declares a `loop` parameter, `loop` set to the label's loop; a closed label also
+// gets the closed-loop defaults of montecarlo.cpp (docs/closed-loop-montecarlo.md) for the
+// parameters the planner declares and the file does not set.
+sim::Scenario LabelScenario(const sim::Scenario& base, const planners::PlannerRegistry& registry,
+                            const std::string& label, std::uint64_t seed);
+
+// Track m of a condition: SampleTrack from MakeStream(seed, kStreamTargetTrack, m), as
+// sim::RunMission draws it.
+sim::TargetTrack ConditionTrack(const sim::Scenario& scenario, std::uint64_t seed, int m);
+
+// positions[k][m] at t_0 .. t_K of tracks m = 0 .. M-1 (ConditionTrack), at the world's times.
 using TrackPositions = std::vector<std::vector<Eigen::Vector2d>>;
 TrackPositions SampleTrackPositions(const sim::Scenario& scenario, std::uint64_t seed,
                                     int num_targets);
@@ -46,17 +80,33 @@ struct TrackCounts {
   std::vector<std::uint64_t> excess;
 };
 
+// What the sensors reported of each sampled target (open loop: the M tracks against the one
+// flight; closed loop: each mission's target), the issue-20 figures: a target is detected when
+// a sensor reports it, which under P_d = 1 is when it is first inside some FoV.
+struct DetectionRecord {
+  std::vector<std::uint64_t> first_report;  // per target: the first step 1..K reporting it; 0 never
+  std::vector<std::uint64_t> kept_steps;    // per target: steps after that with it inside some FoV
+  std::uint64_t flights = 0;                // missions flown: 1 open, M closed
+  std::uint64_t false_detections = 0;       // reports of no target, summed over the flights
+};
+
 // sensors[k][i] for k = 0 .. K (row 0, the starts, is not a detection step), targets[k][m].
+// `record`, when given, gets first_report and kept_steps of targets 0 .. M-1 as P_d = 1 reports
+// them (the first step inside some FoV).
 TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors,
-                        const std::vector<double>& radii, const TrackPositions& targets);
+                        const std::vector<double>& radii, const TrackPositions& targets,
+                        DetectionRecord* record = nullptr);
 
 struct PlannerOutcome {
-  std::string planner;
+  std::string planner;  // the label
+  // Closed loop: pd_sum, objective and counts are over the M missions (means of pd_sum and J,
+  // sums of the counts), the separation violation their worst and the contacts their sum.
   std::vector<double> pd_sum;  // metric 1: sum_i P_d(i, t_k) of the flown trajectories, k = 1..K
   TrackCounts counts;          // metrics 2 and 3 (and the overlap) against the M tracks
   double objective = 0.0;      // J, the time average of pd_sum
   double max_separation_violation = 0.0;  // m^2; 0 means the FoVs never overlapped
   int contact_events = 0;
+  DetectionRecord detections;
   // Wall time on one worker; not part of any byte-identical output.
   double plan_seconds = 0.0;
   double fly_seconds = 0.0;
@@ -88,6 +138,22 @@ struct Band {  // per step k = 1 .. K
   std::vector<double> sd;
 };
 
+// DetectionRecord's figures over the targets of some conditions (pooled: every target weighs
+// the same).
+struct ReportSummary {
+  Band reported;        // per step: the fraction of targets reported by t_k, over conditions
+  Stat detected_by_tf;  // fraction of targets reported by Tf, over conditions
+  // The step t_k by which half the targets were reported (t_k - T0 is the median time to the
+  // first detection, undetected targets counting as never); none when fewer than half ever were.
+  std::optional<int> first_report_median_step;
+  // Mean over reported targets with a step after the first report of the fraction of those
+  // steps with the target inside some FoV; none when no target qualifies.
+  std::optional<double> track_keeping_mean;
+  double false_detections_mean = 0.0;  // per flight
+};
+// `records` in condition order, one per condition.
+ReportSummary SummariseReports(const std::vector<const DetectionRecord*>& records, int num_steps);
+
 struct PlannerSummary {
   std::string planner;
   Band analytic;               // metric 1
@@ -98,6 +164,7 @@ struct PlannerSummary {
   Stat instant_average;        // time average of metric 2
   Stat track_detection_final;  // metric 3 at Tf
   Stat overcount_average;
+  ReportSummary reports;       // the sensors' reports of the targets
   int overlap_conditions = 0;  // conditions whose flown FoVs overlapped at some step
   double max_separation_violation = 0.0;
   double plan_seconds_mean = 0.0;

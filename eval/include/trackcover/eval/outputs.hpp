@@ -1,11 +1,13 @@
 #pragma once
 // The text outputs of `trackcover montecarlo`, all regenerated from the journal's records in
-// condition order: pd_vs_time.csv, per_condition.csv, report.md and summary.json.
+// condition order: pd_vs_time.csv, per_condition.csv, detections.csv, report.md and
+// summary.json.
 #include <string>
 #include <vector>
 
 #include "trackcover/eval/journal.hpp"
 #include "trackcover/eval/montecarlo.hpp"
+#include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/scenario.hpp"
 
 namespace trackcover::eval {
@@ -32,6 +34,15 @@ std::string PdVsTimeCsv(const sim::Scenario& scenario,
                         const std::vector<PlannerSummary>& summaries);
 std::string PerConditionCsv(const MonteCarloSpec& spec,
                             const std::vector<ConditionOutcome>& outcomes);
+// One row per planner and condition: the ReportSummary of that condition's targets.
+std::string DetectionsCsv(const sim::Scenario& scenario, const MonteCarloSpec& spec,
+                          const std::vector<ConditionOutcome>& outcomes);
+// summary.json's per-planner keys for `reports`, the names.
+void AddReportKeys(sim::JsonObject& json, const sim::Scenario& scenario,
+                   const ReportSummary& reports);
+// report.md's detection section: every planner, then open and closed loop side by side.
+std::string DetectionsMarkdown(const sim::Scenario& scenario,
+                               const std::vector<PlannerSummary>& summaries);
 // `command` reproduces the run (no --threads/--out: they do not change the results).
 std::string ReportMarkdown(const sim::Scenario& scenario, const JournalHeader& header,
                            const std::vector<PlannerSummary>& summaries,

@@ -22,10 +22,11 @@
 namespace trackcover::eval {
 
 struct MonteCarloRequest {
-  sim::Scenario scenario;           // its seed is the base seed
-  std::uint64_t scenario_hash = 0;  // Fnv1a64 of the scenario file's bytes (--resume checks it)
-  std::string scenario_file;        // as given, for report.md's command
-  std::vector<std::string> planners;
+  sim::Scenario scenario;             // its seed is the base seed
+  std::uint64_t scenario_hash = 0;    // Fnv1a64 of the scenario file's bytes (--resume checks it)
+  std::string scenario_file;          // as given, for report.md's command
+  std::vector<std::string> planners;  // registry names; the run's labels are LoopLabels(., loop)
+  LoopMode loop = LoopMode::kOpen;
   int num_conditions = 100;
   int num_targets = 1000;
   std::vector<int> conditions;  // the subset to evaluate, ascending; empty: all

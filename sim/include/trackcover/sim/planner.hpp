@@ -2,6 +2,7 @@
 // The closed-loop planner interface the world calls in the first phase of every step.
 // Concrete planners and their registry live in planners/; sim only knows this contract.
 #include <Eigen/Core>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,6 +51,10 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  // A copy in the current state, which then acts exactly as this planner would: the Monte-Carlo
+  // closed loop sets a planner up once per condition and flies a copy per track. nullptr when
+  // the planner cannot be copied (the caller then sets up a new one).
+  virtual std::unique_ptr<Planner> Clone() const { return nullptr; }
 };
 
 }  // namespace trackcover::sim

@@ -99,6 +99,12 @@ inline constexpr double kMaxPlans = 1e5;
 // (counts and P_d sums), and per sampled track and step of one worker's track table.
 inline constexpr double kOutcomeStepBytes = 40;
 inline constexpr double kTrackStepBytes = 16;
+// ... and per planner, condition and sampled target (its first report and kept steps).
+inline constexpr double kOutcomeTargetBytes = 16;
+// World steps of a run's closed-loop missions, conditions x closed-loop planners x M x K: one
+// step of paper_fig5's 20 vehicles takes ~25 us with a planner that does not re-plan, so 10^10
+// is days per core.
+inline constexpr double kMaxMissionSteps = 1e10;
 
 // Rendering limits (the CLI's --video, --frames, --fps and --size).
 // Rendering work: frames x pixels. One 1280x720 frame takes ~5.8 ms to draw and encode here

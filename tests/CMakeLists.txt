@@ -102,6 +102,7 @@ add_executable(test_montecarlo
   montecarlo/test_shared_motion.cpp
   montecarlo/test_journal.cpp
   montecarlo/test_summary.cpp
+  montecarlo/test_closed_loop.cpp
 )
 target_link_libraries(test_montecarlo PRIVATE trackcover::eval Catch2::Catch2WithMain
                                               trackcover_warnings)

@@ -1,4 +1,4 @@
-#include "closed_loop.hpp"
+#include "trackcover/eval/closed_loop.hpp"
 
 #include <algorithm>
 #include <chrono>

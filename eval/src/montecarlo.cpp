@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "closed_loop.hpp"
+#include "trackcover/eval/closed_loop.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/sim/output_files.hpp"
 #include "trackcover/sim/output_folders.hpp"

@@ -25,8 +25,8 @@ add_test(NAME cli.figure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure.sh $<TARGET_FILE:trackcover>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper_fig4.yaml ${CMAKE_CURRENT_BINARY_DIR}/figure)
 # Monte-Carlo evaluation (eval/, through tools/cmd_montecarlo.cpp): threads, subsets, kill + resume, bad
-# input, and mpirun -np 2 when Open MPI support was built.
-foreach(mc_test montecarlo_determinism montecarlo_resume montecarlo_bad_input)
+# input, the closed loop (--loop), and mpirun -np 2 when Open MPI support was built.
+foreach(mc_test montecarlo_determinism montecarlo_resume montecarlo_bad_input montecarlo_loop)
   add_test(NAME cli.${mc_test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${mc_test}.sh $<TARGET_FILE:trackcover>
                    ${PROJECT_SOURCE_DIR}/scenarios/paper_fig5.yaml ${CMAKE_CURRENT_BINARY_DIR}/${mc_test})

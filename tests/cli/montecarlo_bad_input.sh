@@ -21,6 +21,9 @@ expect_2 "targets" "$scenario" --targets 0 --out "$out/a"
 expect_2 "not a condition index" "$scenario" --planners grid --conditions 5 --out "$out/a" "${small[@]}"
 expect_2 "nothing to resume" "$scenario" --planners grid --resume --out "$out/a" "${small[@]}"
 expect_2 "pick one" "$scenario" --planners grid --resume --force --out "$out/a" "${small[@]}"
+expect_2 "error: --loop: expected open, closed or both, got 'sideways'" "$scenario" --loop sideways \
+  --out "$out/a" "${small[@]}"
+expect_2 "loop: an empty value" "$scenario" --loop '' --out "$out/a" "${small[@]}"
 expect_2 "No such file|cannot|not" "$out/missing.yaml" --out "$out/a"
 [ ! -e "$out/a" ] || { echo "a refused run created its output directory"; exit 1; }
 
@@ -30,6 +33,8 @@ expect_2 "different run" "$scenario" --planners grid --out "$out/done" --resume 
   --initial-conditions 2 --targets 51 --no-plots
 expect_2 "different run" "$scenario" --planners grid,random --out "$out/done" --resume "${small[@]}"
 expect_2 "different run" "$scenario" --planners grid --seed 9 --out "$out/done" --resume "${small[@]}"
+expect_2 "planners: the journal has grid, this run grid:closed" "$scenario" --planners grid \
+  --loop closed --out "$out/done" --resume "${small[@]}"
 # --force starts over; the same arguments resume.
 "$bin" montecarlo "$scenario" --planners grid --out "$out/done" --resume "${small[@]}" > /dev/null
 "$bin" montecarlo "$scenario" --planners random --out "$out/done" --force "${small[@]}" > /dev/null

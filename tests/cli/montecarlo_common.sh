@@ -3,9 +3,13 @@
 # summary.json up to its timing values.
 same_outputs() {
   local a=$1 b=$2 f
-  for f in pd_vs_time.csv per_condition.csv report.md fig8.png fig7.png \
+  for f in pd_vs_time.csv per_condition.csv detections.csv report.md fig8.png fig7.png \
            plots/fig8.csv plots/fig8.gp plots/fig7.csv plots/fig7.gp; do
     cmp "$a/$f" "$b/$f" || { echo "differs: $f"; return 1; }
+  done
+  # The open/closed figure, when the run has a closed-loop planner (the file lists agree below).
+  for f in fig_loop.png plots/fig_loop.csv plots/fig_loop.gp; do
+    [ ! -e "$a/$f" ] || cmp "$a/$f" "$b/$f" || { echo "differs: $f"; return 1; }
   done
   diff <(strip_timing "$a/summary.json") <(strip_timing "$b/summary.json") ||
     { echo "differs: summary.json"; return 1; }

@@ -28,6 +28,10 @@ eval::ConditionOutcome Outcome(int condition) {
     p.max_separation_violation = 2.5;
     p.contact_events = 3;
     p.plan_seconds = 0.5;
+    p.detections.first_report = {0, 3, 4, 0};
+    p.detections.kept_steps = {0, 1, 0, 0};
+    p.detections.flights = 4;
+    p.detections.false_detections = 0xffffffffffULL;
     o.planners.push_back(p);
   }
   return o;
@@ -66,6 +70,9 @@ TEST_CASE("journal records round-trip exactly", "[montecarlo][journal]") {
   CHECK(eval::EncodeCondition(back) == bytes);
   CHECK(back.planners[1].pd_sum == o.planners[1].pd_sum);
   CHECK(back.planners[0].counts.excess == o.planners[0].counts.excess);
+  CHECK(back.planners[1].detections.first_report == o.planners[1].detections.first_report);
+  CHECK(back.planners[1].detections.kept_steps == o.planners[1].detections.kept_steps);
+  CHECK(back.planners[1].detections.false_detections == 0xffffffffffULL);
   CHECK(eval::EncodeHeader(eval::DecodeHeader(eval::EncodeHeader(Header()))) ==
         eval::EncodeHeader(Header()));
   CHECK_THROWS(eval::DecodeCondition(bytes.substr(0, bytes.size() - 1)));
@@ -126,6 +133,13 @@ TEST_CASE("a journal from a different run is told apart field by field", "[monte
   other = Header();
   other.conditions = {0, 1, 2, 3};
   CHECK(!eval::CompareHeaders(Header(), other).empty());
+  // A journal written before the sensor-report records (format -1) is not resumed.
+  other = Header();
+  other.format = "trackcover-montecarlo-1";
+  CHECK(eval::CompareHeaders(other, Header()).find("format") != std::string::npos);
+  other = Header();
+  other.spec.planners = {"grid", "random:closed"};
+  CHECK(eval::CompareHeaders(Header(), other).find("planners") != std::string::npos);
 }
 
 TEST_CASE("reading a journal costs its valid records only, and needs a regular file",

@@ -11,14 +11,6 @@
 namespace trackcover::eval {
 namespace {
 
-// What a closed-loop planner (one declaring `loop`) runs with unless the scenario file sets it,
-// for the parameters it declares: docs/closed-loop-montecarlo.md gives the reasons.
-struct ParamDefault {
-  const char* key;
-  const char* value;
-};
-constexpr ParamDefault kClosedLoopDefaults[] = {{"replan_period", "5"}};
-
 bool Declares(const planners::PlannerEntry& entry, const std::string& key) {
   for (const planners::ParamDecl& decl : entry.params) {
     if (decl.name == key) return true;
@@ -26,13 +18,13 @@ bool Declares(const planners::PlannerEntry& entry, const std::string& key) {
   return false;
 }
 
-// Sets `key` to `value`, replacing the file's value when `replace`, else only when it is absent.
-void SetParam(sim::PlannerSpec& planner, const std::string& key, const std::string& value,
-              bool replace) {
+// Sets `key` to `value`, whatever the file says.
+void SetParam(sim::PlannerSpec& planner, const std::string& key, const std::string& value) {
   for (sim::PlannerParam& param : planner.params) {
-    if (param.key != key) continue;
-    if (replace) param.value = value;
-    return;
+    if (param.key == key) {
+      param.value = value;
+      return;
+    }
   }
   planner.params.push_back({key, value, sim::SourceLocation{"montecarlo --loop", 0, 0}});
 }
@@ -107,13 +99,10 @@ sim::Scenario LabelScenario(const sim::Scenario& base, const planners::PlannerRe
   const planners::PlannerEntry* entry = registry.Find(parsed.planner);
   if (entry == nullptr) throw std::invalid_argument("unknown planner '" + parsed.planner + "'");
   // A planner without a loop parameter never reacts: its closed label flies it per track as is.
-  if (!Declares(*entry, "loop")) return scenario;
-  SetParam(scenario.planner, "loop", parsed.closed ? "closed" : "open", /*replace=*/true);
-  if (parsed.closed) {
-    for (const ParamDefault& d : kClosedLoopDefaults) {
-      if (Declares(*entry, d.key)) SetParam(scenario.planner, d.key, d.value, /*replace=*/false);
-    }
-  }
+  // One with it runs the label's loop with the file's other parameters, so its closed-loop
+  // defaults (the re-planning period) apply unless the file sets them.
+  if (Declares(*entry, "loop"))
+    SetParam(scenario.planner, "loop", parsed.closed ? "closed" : "open");
   return scenario;
 }
 

@@ -56,9 +56,8 @@ sim::Scenario ConditionScenario(const sim::Scenario& base, const std::string& pl
                                 std::uint64_t seed);
 
 // The scenario `label` flies in condition `seed`: ConditionScenario for its planner and, when
-// the planner declares a `loop` parameter, `loop` set to the label's loop; a closed label also
-// gets the closed-loop defaults of montecarlo.cpp (docs/closed-loop-montecarlo.md) for the
-// parameters the planner declares and the file does not set.
+// the planner declares a `loop` parameter, `loop` set to the label's loop (the file's other
+// parameters kept, so the planner's own closed-loop defaults apply to what it does not set).
 sim::Scenario LabelScenario(const sim::Scenario& base, const planners::PlannerRegistry& registry,
                             const std::string& label, std::uint64_t seed);
 

@@ -62,7 +62,15 @@ TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors
   counts.detected.assign(steps, 0);
   counts.excess.assign(steps, 0);
   std::vector<char> seen(num_targets, 0);
-  std::vector<std::uint64_t> first(record != nullptr ? num_targets : 0, 0);
+  // The reports: given (the world's, under its sensor model), or P_d = 1's (the first step
+  // inside some FoV), found below.
+  const bool given = record != nullptr && !record->first_report.empty();
+  if (given && static_cast<int>(record->first_report.size()) != num_targets) {
+    throw std::invalid_argument("CountTracks: one first report per target is required");
+  }
+  std::vector<std::uint64_t> first =
+      given ? record->first_report
+            : std::vector<std::uint64_t>(record != nullptr ? num_targets : 0, 0);
   std::vector<std::uint64_t> kept(first.size(), 0);
   std::uint64_t detected = 0;
   std::vector<int> order(n);
@@ -90,8 +98,9 @@ TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors
         if (!seen[m]) {
           seen[m] = 1;
           ++detected;
-          if (record != nullptr) first[m] = static_cast<std::uint64_t>(k);
-        } else if (record != nullptr) {
+          if (record != nullptr && !given) first[m] = static_cast<std::uint64_t>(k);
+        }
+        if (record != nullptr && first[m] > 0 && static_cast<std::uint64_t>(k) > first[m]) {
           ++kept[m];
         }
       }

@@ -1,6 +1,7 @@
 // The independent check of the coverage library: where the FoVs do not overlap, the empirical
 // fraction of sampled tracks inside some FoV (metric 2) must equal sum_i P_d (metric 1, eq. 15)
 // within its sampling error; where they overlap, eq. 15 counts the overlap twice.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -123,7 +124,14 @@ TEST_CASE("CountTracks equals a brute-force count over all sensors and tracks",
   }
   sensors[5][1] = sensors[5][2];                                   // an exact overlap
   targets[6][3] = sensors[6][0] + Eigen::Vector2d(radii[0], 0.0);  // exactly on a FoV's rim
-  const eval::TrackCounts counts = eval::CountTracks(sensors, radii, targets);
+  eval::DetectionRecord record;
+  const eval::TrackCounts counts = eval::CountTracks(sensors, radii, targets, &record);
+  // Given reports (as a sensor with P_d < 1 makes them, later than the first step inside):
+  // kept steps are counted after them.
+  eval::DetectionRecord given;
+  for (int j = 0; j < m; ++j) given.first_report.push_back(static_cast<std::uint64_t>(j % 7) * 4);
+  CHECK(eval::CountTracks(sensors, radii, targets, &given).inside == counts.inside);
+  std::vector<std::uint64_t> first(m, 0), kept(m, 0), kept_given(m, 0);
   std::vector<char> seen(m, 0);
   std::uint64_t detected = 0;
   for (int k = 1; k <= steps; ++k) {
@@ -139,11 +147,20 @@ TEST_CASE("CountTracks equals a brute-force count over all sensors and tracks",
         if (!seen[j]) {
           seen[j] = 1;
           ++detected;
+          first[j] = k;
+        } else {
+          ++kept[j];
         }
+        const std::uint64_t report = given.first_report[j];
+        if (report > 0 && static_cast<std::uint64_t>(k) > report) ++kept_given[j];
       }
     }
     CHECK(counts.inside[k - 1] == inside);
     CHECK(counts.excess[k - 1] == excess);
     CHECK(counts.detected[k - 1] == detected);
   }
+  CHECK(record.first_report == first);
+  CHECK(record.kept_steps == kept);
+  CHECK(given.kept_steps == kept_given);
+  CHECK(std::count(first.begin(), first.end(), 0) < m);  // not vacuous
 }

@@ -90,8 +90,9 @@ struct DetectionRecord {
 };
 
 // sensors[k][i] for k = 0 .. K (row 0, the starts, is not a detection step), targets[k][m].
-// `record`, when given, gets first_report and kept_steps of targets 0 .. M-1 as P_d = 1 reports
-// them (the first step inside some FoV).
+// `record`, when given, gets kept_steps of targets 0 .. M-1 after the first reports it holds (the
+// world's), or, when it holds none, first_report as P_d = 1 reports them (the first step inside
+// some FoV) and kept_steps after that.
 TrackCounts CountTracks(const std::vector<std::vector<Eigen::Vector2d>>& sensors,
                         const std::vector<double>& radii, const TrackPositions& targets,
                         DetectionRecord* record = nullptr);

@@ -87,6 +87,8 @@ std::string CompareHeaders(const JournalHeader& journal, const JournalHeader& ru
   note("initial conditions", std::to_string(journal.spec.num_conditions),
        std::to_string(run.spec.num_conditions));
   note("targets", std::to_string(journal.spec.num_targets), std::to_string(run.spec.num_targets));
+  note("targets per mission", std::to_string(journal.spec.targets_per_mission),
+       std::to_string(run.spec.targets_per_mission));
   note("seed", std::to_string(journal.spec.base_seed), std::to_string(run.spec.base_seed));
   if (journal.conditions != run.conditions) {  // compared whole, shown shortened
     diff += "conditions: the journal has " + JoinInts(journal.conditions) + ", this run " +
@@ -105,6 +107,7 @@ std::string EncodeHeader(const JournalHeader& header) {
   for (const std::string& name : header.spec.planners) w.Str(name);
   w.U64(static_cast<std::uint64_t>(header.spec.num_conditions));
   w.U64(static_cast<std::uint64_t>(header.spec.num_targets));
+  w.U64(static_cast<std::uint64_t>(header.spec.targets_per_mission));
   w.U64(header.spec.base_seed);
   w.U64(header.conditions.size());
   for (int c : header.conditions) w.U64(static_cast<std::uint64_t>(c));
@@ -123,6 +126,7 @@ JournalHeader DecodeHeader(std::string_view payload) {
   for (std::uint64_t p = 0; p < planners; ++p) header.spec.planners.push_back(r.Str());
   header.spec.num_conditions = static_cast<int>(r.U64());
   header.spec.num_targets = static_cast<int>(r.U64());
+  header.spec.targets_per_mission = static_cast<int>(r.U64());
   header.spec.base_seed = r.U64();
   for (std::uint64_t c : r.U64s()) header.conditions.push_back(static_cast<int>(c));
   header.num_steps = static_cast<int>(r.U64());

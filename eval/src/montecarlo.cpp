@@ -119,7 +119,7 @@ ConditionOutcome EvaluateCondition(const planners::PlanningContext& context,
   outcome.seed = ConditionSeed(spec.base_seed, condition);
 
   const auto tracks_start = Clock::now();
-  const TrackPositions targets = SampleTrackPositions(base, outcome.seed, spec.num_targets);
+  const TrackPositions targets = SampleTrackPositions(base, outcome.seed, spec.Tracks());
   outcome.track_seconds = seconds_since(tracks_start);
 
   std::vector<double> radii;

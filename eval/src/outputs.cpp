@@ -65,7 +65,7 @@ std::string PerConditionCsv(const MonteCarloSpec& spec,
   std::string out =
       "planner,condition,seed,objective,instant_mean,track_detection_final,overcount_mean,"
       "max_separation_violation,contact_events\n";
-  const double m = static_cast<double>(spec.num_targets);
+  const double m = static_cast<double>(spec.Tracks());
   for (std::size_t p = 0; p < spec.planners.size(); ++p) {
     for (const ConditionOutcome& c : outcomes) {
       const PlannerOutcome& o = c.planners[p];

@@ -236,7 +236,7 @@ MonteCarloPlots BuildMonteCarloPlots(const fs::path& dir, const sim::Scenario& s
       "unset multiplot\n";
 
   // fig7.csv: t, then per planner: metric 1, metric 2, metric 3 of the one condition.
-  const double m = static_cast<double>(header.spec.num_targets);
+  const double m = static_cast<double>(header.spec.Tracks());
   out.fig7_csv = sim::BuildOutput(plots / "fig7.csv", [&] {
     std::string data = "# t";
     for (const std::string& p : planners) {

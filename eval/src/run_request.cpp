@@ -75,7 +75,7 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
   namespace limits = sim::limits;
   const double conditions = static_cast<double>(header.conditions.size());
   const double planners = static_cast<double>(header.spec.planners.size());
-  const double targets = header.spec.num_targets;
+  const double targets = header.spec.Tracks();
   const double steps = scenario.NumSteps();
   const double workers = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   if (conditions * planners > limits::kMaxPlans) {
@@ -98,15 +98,16 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
   }
   double closed = 0.0;
   for (const std::string& label : header.spec.planners) closed += ParseLabel(label).closed;
-  const double mission_steps = conditions * closed * targets * steps;
+  const double missions = header.spec.num_targets;
+  const double mission_steps = conditions * closed * missions * steps;
   if (mission_steps > limits::kMaxMissionSteps) {
-    throw sim::InputError("--targets: " + sim::DescribeCount(conditions) + " conditions x " +
-                          sim::DescribeCount(closed) + " closed-loop planners x " +
-                          sim::DescribeCount(targets) + " missions x " + sim::DescribeCount(steps) +
-                          " steps = " + sim::DescribeCount(mission_steps) +
-                          " world steps, more than the limit of " +
-                          sim::DescribeCount(limits::kMaxMissionSteps) +
-                          ": use fewer --targets or --initial-conditions");
+    throw sim::InputError(
+        "--targets: " + sim::DescribeCount(conditions) + " conditions x " +
+        sim::DescribeCount(closed) + " closed-loop planners x " + sim::DescribeCount(missions) +
+        " missions x " + sim::DescribeCount(steps) +
+        " steps = " + sim::DescribeCount(mission_steps) + " world steps, more than the limit of " +
+        sim::DescribeCount(limits::kMaxMissionSteps) +
+        ": use fewer --targets or --initial-conditions");
   }
   const double bytes = workers * (steps + 1) * targets * limits::kTrackStepBytes +
                        conditions * planners * steps * limits::kOutcomeStepBytes +

@@ -133,9 +133,9 @@ std::vector<PlannerSummary> Summarise(const MonteCarloSpec& spec, int num_steps,
       }
       analytic.push_back(o.pd_sum);
       reports.push_back(&o.detections);
-      instant.push_back(Fractions(o.counts.inside, spec.num_targets));
-      detection.push_back(Fractions(o.counts.detected, spec.num_targets));
-      overcount.push_back(Fractions(o.counts.excess, spec.num_targets));
+      instant.push_back(Fractions(o.counts.inside, spec.Tracks()));
+      detection.push_back(Fractions(o.counts.detected, spec.Tracks()));
+      overcount.push_back(Fractions(o.counts.excess, spec.Tracks()));
       objective.push_back(o.objective);
       instant_avg.push_back(TimeAverage(instant.back()));
       detection_final.push_back(detection.back().empty() ? 0.0 : detection.back().back());

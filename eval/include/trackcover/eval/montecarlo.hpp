@@ -42,8 +42,11 @@ std::string LoopModeName(LoopMode mode);
 struct MonteCarloSpec {
   std::vector<std::string> planners;  // labels (ParseLabel), in output order
   int num_conditions = 100;           // N
-  int num_targets = 1000;             // M sampled tracks per condition
+  int num_targets = 1000;             // M sampled target sets (missions) per condition
+  int targets_per_mission = 1;        // T: the scenario's targets, each set holds one of each
   std::uint64_t base_seed = 1;
+  // Tracks per condition: M x T; track m T + j is target j of set m (Scenario::TargetModelOf).
+  int Tracks() const { return num_targets * targets_per_mission; }
 };
 
 // Condition c uses seed base_seed + c (mod 2^64) for its starts, its M tracks and the planners'

@@ -1,6 +1,6 @@
 // Track coverage (docs/coverage.md): precomputation, the fast J + gradient for n = 20, 100,
-// 1000 sensors over K = 500 times, one exact P_d + gradient, and brute-force sampling at the
-// same 1% accuracy. Run: build/bin/bench_coverage
+// 1000 sensors over K = 500 times, one exact P_d + gradient, brute-force sampling at the same
+// 1% accuracy, and a particle belief's predictive (docs/belief.md). Run: build/bin/bench_coverage
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
+#include "trackcover/sim/target_belief.hpp"
 
 using namespace trackcover;
 
@@ -228,5 +229,44 @@ BENCHMARK(BM_SamplingAtEqualAccuracy)
     ->ComputeStatistics("min", Min);
 
 }  // namespace
+
+// A replan's coverage: the predictive of N particles at K = 100 times over the next 40 s, on
+// the belief grid coarsened `coarsening` times, and the CoverageField of the FoV radius on it.
+void BM_PredictiveCoverage(benchmark::State& state) {
+  const int coarsening = static_cast<int>(state.range(0));
+  const int particles = static_cast<int>(state.range(1));
+  sim::BeliefSettings settings;
+  settings.particles = particles;
+  const sim::TargetModel& model = Paper().target;
+  sim::TargetBelief belief(model, settings, sim::MakeStream(1, sim::kStreamBelief));
+  belief.PredictTo(10.0);
+  const std::vector<sim::TargetBelief> beliefs = {belief};
+  sim::GridGeometry grid = Model().Grid();
+  grid.cell *= coarsening;
+  grid.nx = (grid.nx - 1) / coarsening + 1;
+  grid.ny = (grid.ny - 1) / coarsening + 1;
+  std::vector<double> times;
+  for (int k = 1; k <= 100; ++k) times.push_back(10.0 + 0.4 * k);
+  const double r = Paper().sensors.front().fov_radius;
+  std::vector<double> predictive_s, field_s;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    const sim::FastCoverage coverage = sim::PredictiveCoverage(beliefs, grid, times, 3, 1);
+    const auto mid = Clock::now();
+    const sim::CoverageField field(coverage, r, 1);
+    predictive_s.push_back(std::chrono::duration<double>(mid - start).count());
+    field_s.push_back(std::chrono::duration<double>(Clock::now() - mid).count());
+    benchmark::DoNotOptimize(field.NumTimes());
+  }
+  state.counters["predictive_ms"] = 1e3 * Min(predictive_s);
+  state.counters["field_ms"] = 1e3 * Min(field_s);
+}
+BENCHMARK(BM_PredictiveCoverage)
+    ->Args({1, 2000})
+    ->Args({2, 2000})
+    ->Args({4, 2000})
+    ->Args({2, 10000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 BENCHMARK_MAIN();

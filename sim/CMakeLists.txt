@@ -16,6 +16,9 @@ add_library(trackcover_sim
   src/temporaries.cpp
   src/resources.cpp
   src/input_files.cpp
+  # closed loop (issue 20): the particle belief over each target and its predictive
+  src/target_belief.cpp
+  src/belief_predictive.cpp
   # track coverage (issue 3): beliefs, exact and fast P_d
   src/coverage/belief.cpp
   src/coverage/belief_build.cpp

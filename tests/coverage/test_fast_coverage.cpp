@@ -101,3 +101,34 @@ TEST_CASE("grid settings come from the scenario or its coverage block", "[covera
   CHECK_THROWS_AS(sim::CoverageModel::Build(scenario.target, scenario.region, bad),
                   std::invalid_argument);
 }
+
+TEST_CASE("densities given otherwise are stored as the prior's; sums add P_d", "[coverage][fast]") {
+  const sim::CoverageModel model = testing::PaperCoverageModel();
+  const std::vector<double> times = {11.0, 26.0};
+  const sim::FastCoverage fast(model, times);
+  std::vector<sim::DensityGrid> densities;
+  for (double t : times) densities.push_back(model.MarginalDensity(t));
+  const sim::FastCoverage given = sim::FastCoverage::FromDensities(model.Grid(), times, densities);
+  const sim::FastCoverage sum = sim::FastCoverage::Sum({fast, given}, {2.0, 0.5});
+  CHECK(given.PdBound() == 1.0);
+  CHECK(sum.PdBound() == 2.5);
+  const sim::TargetModel target = testing::PaperTableOneModel();
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d m = testing::AnalyticMoments(target, times[k]).mean;
+    for (const Eigen::Vector2d& s : {m, Eigen::Vector2d(m + Eigen::Vector2d(8.0, -3.0))}) {
+      Eigen::Vector2d g1, g2, gs;
+      const double p = fast.Pd(k, s, 10.0, &g1);
+      // MarginalDensity is the unsharpened marginal: stored by FromDensities as the prior's.
+      CHECK(given.Pd(k, s, 10.0, &g2) == Approx(p).epsilon(1e-5));
+      CHECK((g2 - g1).norm() < 1e-5 * (1.0 + g1.norm()));
+      CHECK(sum.Pd(k, s, 10.0, &gs) == Approx(2.5 * p).epsilon(1e-5));
+      CHECK((gs - (2.0 * g1 + 0.5 * g2)).norm() < 1e-5 * (1.0 + g1.norm()));
+    }
+  }
+  // A disk holding both targets' mass reports more than 1: the expected number of targets.
+  CHECK(sum.Pd(0, testing::AnalyticMoments(target, times[0]).mean, 200.0) > 2.4);
+  CHECK_THROWS_AS(sim::FastCoverage::FromDensities(model.Grid(), times, {densities[0]}),
+                  std::invalid_argument);
+  const sim::FastCoverage other(model, {11.0});
+  CHECK_THROWS_AS(sim::FastCoverage::Sum({fast, other}, {1.0, 1.0}), std::invalid_argument);
+}

@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "coverage/belief_build.hpp"
 #include "coverage/disk.hpp"
 #include "coverage/fast_data.hpp"
 #include "coverage/impl.hpp"
@@ -19,13 +21,6 @@
 #include "coverage/stencil.hpp"
 
 namespace trackcover::sim {
-
-namespace {
-
-// Stored marginal values below this fraction of the largest are zero (float keeps ~1e-7).
-constexpr double kNegligibleMarginal = 1e-12;
-
-}  // namespace
 
 FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times, int threads) {
   const auto start = std::chrono::steady_clock::now();
@@ -39,13 +34,111 @@ FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times
   coverage_detail::ForEachIndexInParallel(k_count, threads, [&] {
     return [&, builder = coverage_detail::MarginalBuilder(impl)](int k) mutable {
       const coverage_detail::Rect r = builder.Compute(data->times[k]);
-      data->marginals[k] =
-          coverage_detail::SharpenedForDisk(builder.Values(), r, kNegligibleMarginal);
+      data->marginals[k] = coverage_detail::SharpenedForDisk(builder.Values(), r,
+                                                             coverage_detail::kNegligibleMarginal);
     };
   });
   data->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   data_ = std::move(data);
+}
+
+FastCoverage FastCoverage::FromDensities(const GridGeometry& grid, std::vector<double> times,
+                                         std::vector<DensityGrid> densities, double pd_bound,
+                                         int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  if (densities.size() != times.size()) {
+    throw std::invalid_argument("FastCoverage::FromDensities: one density per time is needed");
+  }
+  if (!(pd_bound > 0.0) || !std::isfinite(pd_bound)) {
+    throw std::invalid_argument("FastCoverage::FromDensities: pd_bound must be positive");
+  }
+  for (const DensityGrid& d : densities) {
+    if (d.grid.x0 != grid.x0 || d.grid.y0 != grid.y0 || d.grid.cell != grid.cell ||
+        d.grid.nx != grid.nx || d.grid.ny != grid.ny ||
+        d.values.size() != static_cast<std::size_t>(d.nx) * static_cast<std::size_t>(d.ny)) {
+      throw std::invalid_argument("FastCoverage::FromDensities: a density is on another grid");
+    }
+  }
+  auto data = std::make_shared<Data>();
+  data->grid = grid;
+  data->times = std::move(times);
+  data->pd_bound = pd_bound;
+  const int k_count = static_cast<int>(data->times.size());
+  data->marginals.resize(k_count);
+  coverage_detail::ForEachIndexInParallel(k_count, threads, [&] {
+    return [&](int k) {
+      const coverage_detail::Box<double> box = coverage_detail::ToBox(densities[k]);
+      const coverage_detail::Rect r =
+          coverage_detail::TrimmedRect(box, coverage_detail::GridRect(grid),
+                                       coverage_detail::kMarginalTrimMass / grid.CellArea());
+      data->marginals[k] =
+          coverage_detail::SharpenedForDisk(box, r, coverage_detail::kNegligibleMarginal);
+    };
+  });
+  data->precompute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return FastCoverage(std::move(data));
+}
+
+FastCoverage FastCoverage::Sum(const std::vector<FastCoverage>& parts,
+                               const std::vector<double>& weights) {
+  if (parts.empty() || parts.size() != weights.size()) {
+    throw std::invalid_argument("FastCoverage::Sum: one weight per part, at least one part");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const Data& first = *parts.front().data_;
+  auto data = std::make_shared<Data>();
+  data->grid = first.grid;
+  data->times = first.times;
+  data->pd_bound = 0.0;
+  for (std::size_t g = 0; g < parts.size(); ++g) {
+    const Data& p = *parts[g].data_;
+    if (p.times != first.times || p.grid.x0 != first.grid.x0 || p.grid.y0 != first.grid.y0 ||
+        p.grid.cell != first.grid.cell || p.grid.nx != first.grid.nx ||
+        p.grid.ny != first.grid.ny) {
+      throw std::invalid_argument("FastCoverage::Sum: the parts need the same grid and times");
+    }
+    if (!(weights[g] >= 0.0) || !std::isfinite(weights[g])) {
+      throw std::invalid_argument("FastCoverage::Sum: weights must be finite and non-negative");
+    }
+    data->pd_bound += weights[g] * p.pd_bound;
+  }
+  const std::size_t k_count = first.times.size();
+  data->marginals.resize(k_count);
+  for (std::size_t k = 0; k < k_count; ++k) {
+    // The union of the parts' boxes, summed in double and stored as float again.
+    coverage_detail::Rect u{0, 0, 0, 0};
+    bool any = false;
+    for (const FastCoverage& part : parts) {
+      const coverage_detail::Box<float>& b = part.data_->marginals[k];
+      if (b.Empty()) continue;
+      const coverage_detail::Rect e = coverage_detail::Extent(b);
+      u = any ? coverage_detail::Rect{std::min(u.x0, e.x0), std::min(u.y0, e.y0),
+                                      std::max(u.x1, e.x1), std::max(u.y1, e.y1)}
+              : e;
+      any = true;
+    }
+    if (!any) continue;
+    coverage_detail::Box<double> sum =
+        coverage_detail::Box<double>::Zeros(u.x0, u.y0, u.x1 - u.x0, u.y1 - u.y0);
+    for (std::size_t g = 0; g < parts.size(); ++g) {
+      const coverage_detail::Box<float>& b = parts[g].data_->marginals[k];
+      for (int iy = b.iy0; iy < b.iy0 + b.ny; ++iy) {
+        const float* src = b.Row(iy);
+        double* dst = sum.Row(iy) + (b.ix0 - u.x0);
+        for (int c = 0; c < b.nx; ++c) dst[c] += weights[g] * static_cast<double>(src[c]);
+      }
+    }
+    coverage_detail::CastInto(sum, &data->marginals[k]);
+  }
+  data->precompute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return FastCoverage(std::move(data));
+}
+
+double FastCoverage::PdBound() const {
+  return data_->pd_bound;
 }
 
 int FastCoverage::NumTimes() const {
@@ -73,8 +166,9 @@ DiskMethod MethodFor(const FastCoverage::Data& data, double r) {
   return m;
 }
 
-double DiskPd(const coverage_detail::Box<float>& f, const GridGeometry& grid,
+double DiskPd(const FastCoverage::Data& data, const coverage_detail::Box<float>& f,
               const Eigen::Vector2d& s, double r, const DiskMethod& method, Eigen::Vector2d* grad) {
+  const GridGeometry& grid = data.grid;
   if (!(r > 0.0) || !s.allFinite() || f.Empty()) {
     if (grad) grad->setZero();
     return 0.0;
@@ -86,14 +180,14 @@ double DiskPd(const coverage_detail::Box<float>& f, const GridGeometry& grid,
   // just outside its mass) and in float, so a disk that sees only that fringe sums to ~-1e-10
   // and one that holds all of it may pass 1 by float rounding. Only the value is clamped: the
   // gradient stays the integral's, which the planners follow (it is ~0 wherever this acts).
-  return std::clamp(p, 0.0, 1.0);
+  return std::clamp(p, 0.0, data.pd_bound);
 }
 
 }  // namespace
 
 double FastCoverage::Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad) const {
   const coverage_detail::Box<float>& f = data_->marginals.at(k);
-  return DiskPd(f, data_->grid, s, r, MethodFor(*data_, r), grad);
+  return DiskPd(*data_, f, s, r, MethodFor(*data_, r), grad);
 }
 
 double FastCoverage::Objective(const NetworkPositions& positions, const std::vector<double>& radii,
@@ -128,8 +222,7 @@ double FastCoverage::Objective(const NetworkPositions& positions, const std::vec
     double sum = 0.0;
     for (std::size_t i = 0; i < row.size(); ++i) {
       Eigen::Vector2d g;
-      sum += DiskPd(data_->marginals[k], data_->grid, row[i], radii[i], methods[i],
-                    grad ? &g : nullptr);
+      sum += DiskPd(*data_, data_->marginals[k], row[i], radii[i], methods[i], grad ? &g : nullptr);
       if (grad) (*grad)[k][i] = inv_k * g;
     }
     if (per_time) (*per_time)[k] = sum;

@@ -17,6 +17,7 @@ struct FastCoverage::Data {
   GridGeometry grid;
   std::vector<double> times;
   std::vector<coverage_detail::Box<float>> marginals;
+  double pd_bound = 1.0;  // the marginals' total mass can reach this (targets summed)
   double precompute_seconds = 0.0;
 
   // Disk stencils by radius, built on first use: logically const (a cache) and shared by
@@ -51,4 +52,18 @@ struct FastCoverage::Data {
   }
 };
 
+namespace coverage_detail {
+
+// For sim's builders of marginals other than the prior's (a belief's predictive): they fill a
+// Data and wrap it.
+struct FastCoverageAccess {
+  static FastCoverage Make(std::shared_ptr<const FastCoverage::Data> data) {
+    return FastCoverage(std::move(data));
+  }
+};
+
+// Stored marginal values below this fraction of the largest are zero (float keeps ~1e-7).
+inline constexpr double kNegligibleMarginal = 1e-12;
+
+}  // namespace coverage_detail
 }  // namespace trackcover::sim

@@ -10,8 +10,6 @@
 namespace trackcover::sim::coverage_detail {
 namespace {
 
-// Mass (per unit total) below which a marginal's border rows and columns are dropped.
-constexpr double kMarginalTrimMass = 1e-8;
 // Cubic-spline prefilter reach on the coarse grid: beyond the trimmed borders, whose values
 // are negligible already, 0.268^4 ~ 5e-3 of them is left out.
 constexpr int kCoarsePad = 4;

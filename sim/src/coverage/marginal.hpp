@@ -7,6 +7,9 @@
 
 namespace trackcover::sim::coverage_detail {
 
+// Mass (per unit total) below which a marginal's border rows and columns are dropped.
+inline constexpr double kMarginalTrimMass = 1e-8;
+
 class MarginalBuilder {
  public:
   explicit MarginalBuilder(const CoverageModel::Impl& model) : model_(model) {}

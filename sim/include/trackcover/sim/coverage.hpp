@@ -19,6 +19,10 @@
 
 namespace trackcover::sim {
 
+namespace coverage_detail {
+struct FastCoverageAccess;  // sim's own builders of FastCoverage data (coverage/fast_data.hpp)
+}
+
 // positions[k][i] = s_i(t_k): K time rows of n sensor positions.
 using NetworkPositions = std::vector<std::vector<Eigen::Vector2d>>;
 
@@ -88,6 +92,18 @@ class FastCoverage {
   // Precomputes f_X(t_k) for every time on `threads` threads (0: all cores); the result does
   // not depend on the thread count. Throws std::out_of_range for a time outside [T0, Tf].
   FastCoverage(const CoverageModel& model, std::vector<double> times, int threads = 1);
+  // From densities known otherwise (a particle belief's predictive, target_belief.hpp): one
+  // per time, on `grid`, stored exactly as the constructor above stores the prior's (sharpened
+  // for the disk edge, float, trimmed), on `threads` workers. pd_bound is the mass the
+  // densities may hold (the expected number of targets: P_d is clamped to [0, pd_bound]).
+  // Throws std::invalid_argument on mismatched sizes or a density on another grid.
+  static FastCoverage FromDensities(const GridGeometry& grid, std::vector<double> times,
+                                    std::vector<DensityGrid> densities, double pd_bound = 1.0,
+                                    int threads = 1);
+  // sum_g weights[g] parts[g]: the expected number of detections of several targets (counts
+  // as weights). The parts must share the grid and the times (std::invalid_argument).
+  static FastCoverage Sum(const std::vector<FastCoverage>& parts,
+                          const std::vector<double>& weights);
 
   int NumTimes() const;
   const std::vector<double>& Times() const;
@@ -97,7 +113,8 @@ class FastCoverage {
   // value returned (piecewise: it steps by ~1% across a 1/16-cell lattice for r up to ~10
   // cells, whose weights are tabulated on first use). Meant for r of at least two cells. The
   // value is clamped to [0, 1] (float rounding and the sharpened marginal's fringe move it by
-  // ~1e-10), the gradient is left as the integral's.
+  // ~1e-10), the gradient is left as the integral's. Summed marginals (Sum, FromDensities)
+  // clamp to [0, PdBound()] instead: P_d is then the expected number of targets in the disk.
   double Pd(int k, const Eigen::Vector2d& s, double r, Eigen::Vector2d* grad = nullptr) const;
 
   // J = (1/K) sum_k sum_i P_d(i, t_k); positions is K x n (one row per time), radii has n
@@ -111,12 +128,15 @@ class FastCoverage {
   DensityGrid Density(int k) const;
   std::size_t MemoryBytes() const;  // the stored marginals (float, one trimmed box per time)
   double PrecomputeSeconds() const;
+  double PdBound() const;  // 1 for one target's marginals
 
   struct Data;
 
  private:
+  explicit FastCoverage(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
   std::shared_ptr<const Data> data_;
   friend class CoverageField;  // tabulates P_d from the same marginals and stencils
+  friend struct coverage_detail::FastCoverageAccess;
 };
 
 }  // namespace trackcover::sim

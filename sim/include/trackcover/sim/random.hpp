@@ -24,6 +24,9 @@ enum StreamPurpose : std::uint64_t {
   kStreamTargetTrack = 2,
   kStreamPlanner = 3,
   kStreamSampling = 4,
+  kStreamDetections = 5,        // the world's detection and false-alarm draws (index: step)
+  kStreamBelief = 6,            // a target belief's prior particles and resampling (index: m)
+  kStreamBeliefPredictive = 7,  // PredictiveCoverage's future maneuvers (index: belief)
 };
 
 }  // namespace trackcover::sim

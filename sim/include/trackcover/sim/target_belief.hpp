@@ -1,8 +1,4 @@
 #pragma once
-// CONTRACT (issue 20) -- the interface the closed-loop planners code against. The helper that
-// implements it may refine comments and add members, but must not change these signatures
-// without telling the coordinator.
-//
 // The posterior over one target's state under its Markov motion model (eq. 4-5), learnt from
 // every sensor's look: a particle filter whose particles carry position, the current
 // interval's heading and speed, and a weight. Prediction moves each particle along its heading
@@ -10,6 +6,8 @@
 // multiplies weights by the likelihood of every sensor's Boolean report (detections and
 // non-detections: negative information); systematic resampling when the effective sample size
 // falls below resample_threshold * N. Deterministic from the generator it is given.
+// docs/belief.md gives the likelihood, the resampling rule and the several-target
+// approximation. (The issue-20 contract: the signatures below are what planners code against.)
 #include <Eigen/Core>
 #include <cstdint>
 #include <random>
@@ -55,27 +53,55 @@ class TargetBelief {
   std::span<const Particle> Particles() const;
   double EffectiveSampleSize() const;  // 1 / sum w^2
   int Resamplings() const;             // how many times it resampled so far
+  const BeliefSettings& Settings() const;
+  // Updates whose report had likelihood 0 at every particle (e.g. a detection, with no false
+  // alarms, where no particle is): the belief keeps its weights then, and counts it here.
+  int ImpossibleUpdates() const;
+  Eigen::Vector2d MeanPosition() const;  // weighted
 
-  // Moves every particle to time t >= Time() under the Markov model.
+  // Moves every particle to time t >= Time() under the Markov model: a particle crossing a
+  // maneuvering time t_j redraws heading and speed from interval j's pdfs (one Sample each,
+  // particle by particle, from the belief's generator). Beyond Tf particles stand still, as
+  // the world's targets do. Throws std::invalid_argument for t < Time() or a non-finite t.
   void PredictTo(double t);
   // Bayes' rule for this step's looks at Time(). others_silent[i] (empty: all 1) is the
   // probability that no *other* target makes sensor i report (several targets: each belief is
   // updated with the others' predicted P_d, a product-of-marginals approximation; exact for
-  // one target). Resamples when the ESS rule says so.
+  // one target). Resamples when the ESS rule says so. Throws std::invalid_argument when
+  // others_silent is neither empty nor one entry per look.
   void Update(std::span<const Look> looks, std::span<const double> others_silent = {});
   // sum of weights of particles inside the closed disk.
   double ProbabilityInDisk(const Eigen::Vector2d& center, double r) const;
+
+ private:
+  void Resample();
+
+  TargetModel model_;
+  BeliefSettings settings_;
+  std::mt19937_64 rng_;
+  double time_ = 0.0;
+  std::vector<Particle> particles_;
+  std::vector<Particle> scratch_;   // resampling's copy, kept to reuse its allocation
+  std::vector<double> likelihood_;  // Update's posterior weights before normalising
+  int resamplings_ = 0;
+  int impossible_updates_ = 0;
 };
 
 // Updates every target's belief with one step's looks (computes each one's others_silent from
-// the other beliefs). All beliefs must be at the same Time().
+// the other beliefs, all before any update). All beliefs must be at the same Time(): throws
+// std::invalid_argument otherwise.
 void UpdateBeliefs(std::span<TargetBelief> beliefs, std::span<const Look> looks);
 
 // The predictive density of the targets' positions at each of `times` (all >= the beliefs'
 // Time()), summed over the beliefs (so P_d from it is the expected number of targets in the
 // disk), on `grid`, as a FastCoverage that CoverageField and the planners use like the prior's.
-// Each particle's future maneuvers are drawn from a stream of `seed`; deterministic from it and
-// independent of `threads`.
+// Each particle's future maneuvers are drawn from MakeStream(seed, kStreamBeliefPredictive, b)
+// for belief b, particle by particle, before the per-time work is spread over `threads`
+// workers (0: all cores): deterministic from the seed and independent of `threads`. Each
+// particle is deposited with the cubic B-spline weights of its 4 x 4 nearest nodes, so the
+// density and P_d are smooth in s (the deposit blurs by h^2/3 per axis). Particles off the grid
+// are dropped, as the prior's mass is. Throws std::invalid_argument for a time before the
+// beliefs' Time() or after Tf, or beliefs at different times.
 FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const GridGeometry& grid,
                                 std::vector<double> times, std::uint64_t seed, int threads = 1);
 

@@ -1,0 +1,195 @@
+// TargetBelief: a bootstrap particle filter over one target's Markov motion (docs/belief.md).
+#include "trackcover/sim/target_belief.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "belief_likelihood.hpp"
+#include "coverage/belief_build.hpp"
+#include "trackcover/sim/random.hpp"
+
+namespace trackcover::sim {
+
+TargetBelief::TargetBelief(const TargetModel& model, const BeliefSettings& settings,
+                           std::mt19937_64 rng)
+    : model_(model), settings_(settings), rng_(std::move(rng)) {
+  coverage_detail::CheckTargetModel(model_);
+  if (settings_.particles < 1) {
+    throw std::invalid_argument("TargetBelief: at least one particle is needed, got " +
+                                std::to_string(settings_.particles));
+  }
+  if (!(settings_.resample_threshold > 0.0 && settings_.resample_threshold <= 1.0)) {
+    throw std::invalid_argument("TargetBelief: resample_threshold must be in (0, 1]");
+  }
+  time_ = model_.intervals.front().start;
+  const Eigen::Matrix2d l = model_.initial_covariance.llt().matrixL();
+  const ManeuverInterval& first = model_.intervals.front();
+  const double w = 1.0 / settings_.particles;
+  particles_.resize(static_cast<std::size_t>(settings_.particles));
+  // The draw order of SampleTrack (x1, then heading, speed) particle by particle.
+  for (Particle& p : particles_) {
+    Eigen::Vector2d z;
+    z.x() = StandardNormal(rng_);
+    z.y() = StandardNormal(rng_);
+    p.position = model_.initial_mean + l * z;
+    p.heading = first.heading.Sample(rng_);
+    p.speed = first.speed.Sample(rng_);
+    p.weight = w;
+  }
+}
+
+double TargetBelief::Time() const {
+  return time_;
+}
+const TargetModel& TargetBelief::Model() const {
+  return model_;
+}
+std::span<const Particle> TargetBelief::Particles() const {
+  return particles_;
+}
+int TargetBelief::Resamplings() const {
+  return resamplings_;
+}
+int TargetBelief::ImpossibleUpdates() const {
+  return impossible_updates_;
+}
+const BeliefSettings& TargetBelief::Settings() const {
+  return settings_;
+}
+
+double TargetBelief::EffectiveSampleSize() const {
+  double s = 0.0;
+  for (const Particle& p : particles_) s += p.weight * p.weight;
+  return s > 0.0 ? 1.0 / s : 0.0;
+}
+
+Eigen::Vector2d TargetBelief::MeanPosition() const {
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (const Particle& p : particles_) m += p.weight * p.position;
+  return m;
+}
+
+double TargetBelief::ProbabilityInDisk(const Eigen::Vector2d& center, double r) const {
+  double s = 0.0;
+  const double r2 = r * r;
+  for (const Particle& p : particles_) {
+    if ((p.position - center).squaredNorm() <= r2) s += p.weight;
+  }
+  return s;
+}
+
+void TargetBelief::PredictTo(double t) {
+  if (!(t >= time_) || !std::isfinite(t)) {
+    throw std::invalid_argument("TargetBelief::PredictTo: time " + std::to_string(t) +
+                                " is before the belief's " + std::to_string(time_));
+  }
+  const double tf = model_.intervals.back().end;
+  const double until = std::min(t, tf);
+  // Every particle is in the same interval, (t_j, t_{j+1}] as IntervalAt reads it.
+  int j = model_.IntervalAt(time_);
+  double from = time_;
+  while (from < until) {
+    const ManeuverInterval& in = model_.intervals[j];
+    const double to = std::min(until, in.end);
+    const double dt = to - from;
+    for (Particle& p : particles_) {
+      p.position += p.speed * dt * Eigen::Vector2d(std::cos(p.heading), std::sin(p.heading));
+    }
+    from = to;
+    if (from < until) {
+      // Crossing t_{j+1}: the next interval's maneuver, drawn as SampleTrack draws it.
+      ++j;
+      const ManeuverInterval& next = model_.intervals[j];
+      for (Particle& p : particles_) {
+        p.heading = next.heading.Sample(rng_);
+        p.speed = next.speed.Sample(rng_);
+      }
+    }
+  }
+  time_ = t;
+}
+
+void TargetBelief::Update(std::span<const Look> looks, std::span<const double> others_silent) {
+  if (!others_silent.empty() && others_silent.size() != looks.size()) {
+    throw std::invalid_argument("TargetBelief::Update: others_silent needs one entry per look");
+  }
+  if (looks.empty()) return;
+  std::vector<belief_detail::LookLikelihood> terms;
+  terms.reserve(looks.size());
+  for (std::size_t i = 0; i < looks.size(); ++i) {
+    terms.emplace_back(looks[i], others_silent.empty() ? 1.0 : others_silent[i]);
+  }
+  // The posterior weights are computed aside: an impossible report must leave them as they were.
+  likelihood_.resize(particles_.size());
+  double total = 0.0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    double l = 1.0;
+    for (const belief_detail::LookLikelihood& term : terms) l *= term.At(particles_[k].position);
+    likelihood_[k] = l * particles_[k].weight;
+    total += likelihood_[k];
+  }
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    // No particle explains the report, so Bayes' rule is undefined on this sample: the belief
+    // keeps the weights it had (the best the sample says) and counts the update.
+    ++impossible_updates_;
+    return;
+  }
+  const double inv = 1.0 / total;
+  for (std::size_t k = 0; k < particles_.size(); ++k) particles_[k].weight = likelihood_[k] * inv;
+  if (EffectiveSampleSize() < settings_.resample_threshold * settings_.particles) Resample();
+}
+
+void TargetBelief::Resample() {
+  // Systematic resampling: N evenly spaced points (u0 + k) / N through the weights' CDF, one
+  // uniform draw per resampling.
+  const std::size_t n = particles_.size();
+  const double step = 1.0 / static_cast<double>(n);
+  double u = UniformOpen01(rng_) * step;
+  scratch_.resize(n);
+  double cdf = particles_[0].weight;
+  std::size_t src = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    while (u > cdf && src + 1 < n) cdf += particles_[++src].weight;
+    scratch_[k] = particles_[src];
+    scratch_[k].weight = step;
+    u += step;
+  }
+  particles_.swap(scratch_);
+  ++resamplings_;
+}
+
+void UpdateBeliefs(std::span<TargetBelief> beliefs, std::span<const Look> looks) {
+  for (const TargetBelief& b : beliefs) {
+    if (b.Time() != beliefs.front().Time()) {
+      throw std::invalid_argument("UpdateBeliefs: the beliefs are at different times");
+    }
+  }
+  const std::size_t m_count = beliefs.size();
+  const std::size_t n = looks.size();
+  // silent[m][i] = 1 - pd_i q_{m,i}: the chance that target m does not make sensor i report,
+  // from the predicted beliefs before any of them is updated.
+  std::vector<std::vector<double>> silent(m_count, std::vector<double>(n, 1.0));
+  if (m_count > 1) {
+    for (std::size_t m = 0; m < m_count; ++m) {
+      for (std::size_t i = 0; i < n; ++i) {
+        silent[m][i] = 1.0 - looks[i].detection_probability *
+                                 beliefs[m].ProbabilityInDisk(looks[i].position, looks[i].radius);
+      }
+    }
+  }
+  std::vector<double> others(n, 1.0);
+  for (std::size_t m = 0; m < m_count; ++m) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double p = 1.0;
+      for (std::size_t o = 0; o < m_count; ++o) {
+        if (o != m) p *= silent[o][i];
+      }
+      others[i] = p;
+    }
+    beliefs[m].Update(looks, others);
+  }
+}
+
+}  // namespace trackcover::sim

@@ -27,7 +27,8 @@ void BM_PhiAndGradient(benchmark::State& state) {
   // Every sensor heads for the belief's start at full speed: a plan with coverage and contacts.
   planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(scenario.NumSensors()));
   for (int i = 0; i < scenario.NumSensors(); ++i) {
-    const Eigen::Vector2d towards = (scenario.target.initial_mean - starts[i]).normalized();
+    const Eigen::Vector2d towards =
+        (scenario.targets[0].model.initial_mean - starts[i]).normalized();
     for (auto& row : u) row[i] = towards;
   }
   planners::SeparationMultipliers multipliers;

@@ -53,7 +53,7 @@ sim::NetworkPositions Network(int n, const std::vector<double>& times) {
   std::mt19937_64 rng = sim::MakeStream(5, sim::kStreamSampling);
   sim::NetworkPositions positions(times.size(), std::vector<Eigen::Vector2d>(n));
   for (int i = 0; i < n; ++i) {
-    const sim::TargetTrack track = sim::SampleTrack(Paper().target, rng);
+    const sim::TargetTrack track = sim::SampleTrack(Paper().targets[0].model, rng);
     for (std::size_t k = 0; k < times.size(); ++k) {
       positions[k][i] =
           track.PositionAt(times[k]) +
@@ -203,7 +203,7 @@ void BM_SamplingAtEqualAccuracy(benchmark::State& state) {
     const auto c = Clock::now();
     int hits = 0;
     for (int i = 0; i < kTracks; ++i) {
-      hits += (sim::SampleTrack(Paper().target, rng).PositionAt(t) - s).norm() <= r;
+      hits += (sim::SampleTrack(Paper().targets[0].model, rng).PositionAt(t) - s).norm() <= r;
     }
     benchmark::DoNotOptimize(hits);
     const auto d = Clock::now();
@@ -237,7 +237,7 @@ void BM_PredictiveCoverage(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(1));
   sim::BeliefSettings settings;
   settings.particles = particles;
-  const sim::TargetModel& model = Paper().target;
+  const sim::TargetModel& model = Paper().targets[0].model;
   sim::TargetBelief belief(model, settings, sim::MakeStream(1, sim::kStreamBelief));
   belief.PredictTo(10.0);
   const std::vector<sim::TargetBelief> beliefs = {belief};

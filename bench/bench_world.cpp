@@ -47,8 +47,8 @@ Layout MakeLayout(int n) {
   interval.end = s.tf;
   interval.heading = sim::ScalarDistribution::Uniform(0.0, 1.0);
   interval.speed = sim::ScalarDistribution::Uniform(0.0, 0.001);
-  s.target.initial_mean = {5.0, 5.0};
-  s.target.intervals = {interval};
+  s.targets[0].model.initial_mean = {5.0, 5.0};
+  s.targets[0].model.intervals = {interval};
   std::mt19937_64 rng = sim::MakeStream(1, sim::kStreamSampling);
   for (int i = 0; i < n; ++i) {
     sim::SensorSpec sensor;

@@ -50,20 +50,29 @@ void RunCommand(const CoverageOptions& options) {
   const double r = ParseNumber(options.radius, "--radius");
   if (!(r > 0.0)) throw UsageError("--radius must be positive, got " + options.radius);
   const sim::Scenario scenario = sim::LoadScenarioFile(options.file);
-  const double t0 = scenario.target.intervals.front().start;
-  const double tf = scenario.target.intervals.back().end;
+  // Every group covers (T0, Tf] (checked at load).
+  const double t0 = scenario.t0;
+  const double tf = scenario.tf;
   if (!(t >= t0 && t <= tf)) {
     throw UsageError("--time " + options.time + " is outside the target model's [" + Json(t0) +
                      ", " + Json(tf) + "] s");
   }
-  const sim::CoverageModel model = sim::CoverageModel::Build(scenario);
+  // Several targets: the expected number of targets in the disk, sum over groups of count x P_d.
   Eigen::Vector2d grad = Eigen::Vector2d::Zero();
   double p = 0.0;
-  if (options.fast) {
-    const sim::FastCoverage fast(model, {t});
-    p = fast.Pd(0, s, r, &grad);
-  } else {
-    p = model.ExactPd(t, s, r, &grad);
+  for (int g = 0; g < static_cast<int>(scenario.targets.size()); ++g) {
+    const sim::CoverageModel model = sim::CoverageModel::Build(scenario, g);
+    Eigen::Vector2d group_grad = Eigen::Vector2d::Zero();
+    double group_p = 0.0;
+    if (options.fast) {
+      const sim::FastCoverage fast(model, {t});
+      group_p = fast.Pd(0, s, r, &group_grad);
+    } else {
+      group_p = model.ExactPd(t, s, r, &group_grad);
+    }
+    const double count = scenario.targets[g].count;
+    p += count * group_p;
+    grad += count * group_grad;
   }
   std::printf("{\"p\": %s, \"grad\": [%s, %s]}\n", Json(p, "p").c_str(),
               Json(grad.x(), "grad").c_str(), Json(grad.y(), "grad").c_str());

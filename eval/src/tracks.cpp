@@ -19,7 +19,7 @@ TrackPositions SampleTrackPositions(const sim::Scenario& scenario, std::uint64_t
   for (int m = 0; m < num_targets; ++m) {
     std::mt19937_64 rng =
         sim::MakeStream(seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m));
-    const sim::TargetTrack track = sim::SampleTrack(scenario.target, rng);
+    const sim::TargetTrack track = sim::SampleTrack(scenario.TargetModelOf(m), rng);
     // TargetTrack::PositionAt's arithmetic at the world's times, with each segment's cos/sin
     // taken once instead of per step (they dominate otherwise): the same bits as sim::World,
     // which tests/montecarlo/test_shared_motion.cpp checks.

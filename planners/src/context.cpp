@@ -11,12 +11,18 @@ namespace trackcover::planners {
 PlanningContext::PlanningContext(const sim::Scenario& scenario, int threads)
     : scenario_(scenario), threads_(threads) {}
 
-const sim::CoverageModel& PlanningContext::Coverage() const {
+const std::vector<sim::CoverageModel>& PlanningContext::GroupCoverages() const {
   std::call_once(coverage_once_, [this] {
-    coverage_ = std::make_unique<sim::CoverageModel>(sim::CoverageModel::Build(scenario_));
+    for (int g = 0; g < static_cast<int>(scenario_.targets.size()); ++g) {
+      coverage_.push_back(sim::CoverageModel::Build(scenario_, g));
+    }
     coverage_built_.store(true, std::memory_order_release);
   });
-  return *coverage_;
+  return coverage_;
+}
+
+const sim::CoverageModel& PlanningContext::Coverage() const {
+  return GroupCoverages().front();
 }
 
 const sim::FastCoverage& PlanningContext::WorldStepCoverage() const {
@@ -24,7 +30,7 @@ const sim::FastCoverage& PlanningContext::WorldStepCoverage() const {
 }
 
 const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
-  const sim::CoverageModel& model = Coverage();
+  const std::vector<sim::CoverageModel>& models = GroupCoverages();
   std::lock_guard lock(fast_mutex_);
   std::unique_ptr<sim::FastCoverage>& slot = fast_by_steps_[steps];
   if (!slot) {
@@ -34,7 +40,19 @@ const sim::FastCoverage& PlanningContext::UniformTimeCoverage(int steps) const {
     times.reserve(steps);
     const double dt = (scenario_.tf - scenario_.t0) / steps;
     for (int k = 1; k <= steps; ++k) times.push_back(std::min(scenario_.tf, scenario_.t0 + k * dt));
-    slot = std::make_unique<sim::FastCoverage>(model, std::move(times), threads_);
+    const std::vector<sim::TargetGroup>& groups = scenario_.targets;
+    if (groups.size() == 1 && groups.front().count == 1) {
+      slot = std::make_unique<sim::FastCoverage>(models.front(), std::move(times), threads_);
+    } else {
+      // Expected detections of several targets: the count-weighted sum of the groups' marginals.
+      std::vector<sim::FastCoverage> parts;
+      std::vector<double> counts;
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        parts.emplace_back(models[g], times, threads_);
+        counts.push_back(groups[g].count);
+      }
+      slot = std::make_unique<sim::FastCoverage>(sim::FastCoverage::Sum(parts, counts));
+    }
   }
   return *slot;
 }
@@ -89,7 +107,9 @@ double PlanningContext::PrecomputeSeconds() const {
     std::lock_guard lock(fast_mutex_);
     for (const auto& [steps, fast] : fast_by_steps_) seconds += fast->PrecomputeSeconds();
   }
-  if (coverage_built_.load(std::memory_order_acquire)) seconds += coverage_->PrecomputeSeconds();
+  if (coverage_built_.load(std::memory_order_acquire)) {
+    for (const sim::CoverageModel& model : coverage_) seconds += model.PrecomputeSeconds();
+  }
   return seconds;
 }
 

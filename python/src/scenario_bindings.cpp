@@ -32,13 +32,16 @@ sim::Scenario Load(const std::string& path) {
 // The coverage model of a scenario, built once (its belief precomputation), queried many times.
 class CoverageQuery {
  public:
-  explicit CoverageQuery(const sim::Scenario& scenario)
-      : scenario_(scenario), model_(sim::CoverageModel::Build(scenario_)) {}
+  explicit CoverageQuery(const sim::Scenario& scenario) : scenario_(scenario) {
+    for (int g = 0; g < static_cast<int>(scenario_.targets.size()); ++g) {
+      models_.push_back(sim::CoverageModel::Build(scenario_, g));
+    }
+  }
 
   py::tuple Pd(double t, const py::array_t<double, py::array::c_style | py::array::forcecast>& at,
                double radius, bool exact) const {
-    const double t0 = scenario_.target.intervals.front().start;
-    const double tf = scenario_.target.intervals.back().end;
+    const double t0 = scenario_.t0;
+    const double tf = scenario_.tf;
     if (!(t >= t0 && t <= tf)) {
       throw sim::InputError("t = " + sim::FormatNumber(t) + " is outside the target model's [" +
                             sim::FormatNumber(t0) + ", " + sim::FormatNumber(tf) + "] s");
@@ -62,14 +65,27 @@ class CoverageQuery {
     auto g_out = grad.mutable_unchecked<2>();
     {
       py::gil_scoped_release release;
-      std::unique_ptr<sim::FastCoverage> fast;
-      if (!exact) fast = std::make_unique<sim::FastCoverage>(model_, std::vector<double>{t});
+      // Several targets: the expected number in the disk, sum of count x P_d over the groups.
+      std::vector<sim::FastCoverage> fast;
+      if (!exact) {
+        for (const sim::CoverageModel& model : models_)
+          fast.emplace_back(model, std::vector<double>{t});
+      }
       for (py::ssize_t j = 0; j < n; ++j) {
         const Eigen::Vector2d s(points(j, 0), points(j, 1));
-        Eigen::Vector2d g = Eigen::Vector2d::Zero();
-        p_out(j) = exact ? model_.ExactPd(t, s, radius, &g) : fast->Pd(0, s, radius, &g);
-        g_out(j, 0) = g.x();
-        g_out(j, 1) = g.y();
+        double p_sum = 0.0;
+        Eigen::Vector2d g_sum = Eigen::Vector2d::Zero();
+        for (std::size_t m = 0; m < models_.size(); ++m) {
+          Eigen::Vector2d g = Eigen::Vector2d::Zero();
+          const double pm =
+              exact ? models_[m].ExactPd(t, s, radius, &g) : fast[m].Pd(0, s, radius, &g);
+          const double count = scenario_.targets[m].count;
+          p_sum += count * pm;
+          g_sum += count * g;
+        }
+        p_out(j) = p_sum;
+        g_out(j, 0) = g_sum.x();
+        g_out(j, 1) = g_sum.y();
       }
     }
     return py::make_tuple(p, grad);
@@ -77,7 +93,7 @@ class CoverageQuery {
 
  private:
   sim::Scenario scenario_;
-  sim::CoverageModel model_;
+  std::vector<sim::CoverageModel> models_;  // one per target group
 };
 
 }  // namespace

@@ -16,13 +16,19 @@ MissionRecord RunMission(const Scenario& scenario, Planner& planner, std::uint64
   record.seed = seed;
 
   std::vector<TargetTrack> tracks;
-  for (int m = 0; m < options.num_targets; ++m) {
+  const int num_targets = options.num_targets > 0 ? options.num_targets : scenario.NumTargets();
+  for (int m = 0; m < num_targets; ++m) {
     std::mt19937_64 rng = MakeStream(seed, kStreamTargetTrack, static_cast<std::uint64_t>(m));
-    tracks.push_back(SampleTrack(scenario.target, rng));
+    tracks.push_back(SampleTrack(scenario.TargetModelOf(m), rng));
   }
   const std::vector<Eigen::Vector2d> starts = InitialPositions(scenario, seed);
-  World world(scenario, starts, tracks);
+  WorldOptions world_options;
+  world_options.seed = seed;
+  world_options.beliefs = planner.UsesBelief() || options.beliefs || options.belief_stride > 0;
+  World world(scenario, starts, tracks, world_options);
   record.targets = std::move(tracks);
+  record.first_detection_by_target.assign(record.targets.size(), std::nullopt);
+  record.detections_by_target.assign(record.targets.size(), 0);
 
   planner.Setup(scenario, world.state().vehicle_states);
   record.setup_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -33,9 +39,17 @@ MissionRecord RunMission(const Scenario& scenario, Planner& planner, std::uint64
   record.controls.reserve(steps);
   record.target_positions.reserve(steps + 1);
   auto snapshot = [&] {
-    record.times.push_back(world.state().time);
-    record.vehicle_states.push_back(world.state().vehicle_states);
-    record.target_positions.push_back(world.state().target_positions);
+    const WorldState& state = world.state();
+    record.times.push_back(state.time);
+    record.vehicle_states.push_back(state.vehicle_states);
+    record.target_positions.push_back(state.target_positions);
+    if (options.belief_stride > 0 && state.step % options.belief_stride == 0) {
+      BeliefSnapshot beliefs{state.step, state.time, {}};
+      for (const TargetBelief& b : state.beliefs) {
+        beliefs.particles.emplace_back(b.Particles().begin(), b.Particles().end());
+      }
+      record.beliefs.push_back(std::move(beliefs));
+    }
   };
   snapshot();
   while (!world.Done()) {
@@ -44,8 +58,16 @@ MissionRecord RunMission(const Scenario& scenario, Planner& planner, std::uint64
     record.contacts.insert(record.contacts.end(), events.contacts.begin(), events.contacts.end());
     record.clamped_controls += events.clamped_controls;
     record.displaced_vehicle_steps += static_cast<int>(events.displaced_vehicles.size());
-    if (!record.first_detection_time && !events.detections.empty()) {
-      record.first_detection_time = events.detections.front().time;
+    for (const DetectionEvent& e : events.detections) {
+      if (e.target == DetectionEvent::kFalseAlarm) {
+        ++record.false_alarms;
+        continue;
+      }
+      if (!record.first_detection_time) record.first_detection_time = e.time;
+      if (!record.first_detection_by_target[e.target]) {
+        record.first_detection_by_target[e.target] = e.time;
+      }
+      ++record.detections_by_target[e.target];
     }
     snapshot();
     if (options.on_step) options.on_step(world.state().step, steps);

@@ -17,7 +17,10 @@ std::string DetectionsCsv(const MissionRecord& record) {
   std::string out = "step,time,sensor,target\n";
   for (const DetectionEvent& e : record.detections) {
     out += std::to_string(e.step) + "," + FormatNumber(e.time, "column 'time'") + "," +
-           std::to_string(e.sensor) + "," + std::to_string(e.target) + "\n";
+           std::to_string(e.sensor) + "," +
+           (e.target == DetectionEvent::kFalseAlarm ? std::string("false_alarm")
+                                                    : std::to_string(e.target)) +
+           "\n";
   }
   return out;
 }
@@ -30,6 +33,16 @@ std::string ContactsCsv(const MissionRecord& record) {
            (e.other == ContactEvent::kWall ? std::string("wall") : std::to_string(e.other)) + "\n";
   }
   return out;
+}
+
+// [t or null, ...]: when each target was first detected.
+std::string FirstDetections(const MissionRecord& record) {
+  std::string out = "[";
+  for (std::size_t m = 0; m < record.first_detection_by_target.size(); ++m) {
+    const std::optional<double>& t = record.first_detection_by_target[m];
+    out += (m ? ", " : "") + (t ? FormatNumber(*t, "first_detection_by_target") : "null");
+  }
+  return out + "]";
 }
 
 }  // namespace
@@ -51,7 +64,11 @@ std::string MissionSummaryJson(const Scenario& scenario, const MissionRecord& re
       .Add("steps", static_cast<int>(record.controls.size()))
       .Add("time_step", scenario.time_step)
       .Add("first_detection_time", record.first_detection_time)
+      .AddRaw("first_detection_by_target", FirstDetections(record))
       .Add("detection_events", static_cast<int>(record.detections.size()))
+      .Add("false_alarms", record.false_alarms)
+      .Add("detections_by_target", std::vector<double>(record.detections_by_target.begin(),
+                                                       record.detections_by_target.end()))
       .Add("contact_events", static_cast<int>(record.contacts.size()))
       .Add("displaced_vehicle_steps", record.displaced_vehicle_steps)
       .Add("clamped_controls", record.clamped_controls)

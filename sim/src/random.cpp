@@ -11,6 +11,22 @@ double StandardNormal(std::mt19937_64& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
+int PoissonCount(double mean, double u) {
+  if (!(mean > 0.0)) return 0;
+  // Sum the pmf until it passes u; the cap only guards against the CDF's rounding below 1.
+  constexpr int kMaxCount = 10000;
+  double p = std::exp(-mean);
+  double cdf = p;
+  int k = 0;
+  while (u > cdf && k < kMaxCount) {
+    ++k;
+    p *= mean / k;
+    cdf += p;
+    if (p == 0.0 && cdf < u) break;  // the tail underflowed: u sits in the rounding gap
+  }
+  return k;
+}
+
 namespace {
 // splitmix64 finaliser: decorrelates nearby (seed, purpose, index) triples.
 std::uint64_t Mix(std::uint64_t z) {

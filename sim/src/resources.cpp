@@ -226,31 +226,36 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
   const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
   const GridFrame grid = FrameOf(scenario, settings);
   r.grid_nodes = grid.nodes.prod();
-  const TargetModel& target = scenario.target;
 
+  // Every group's belief chain is built (their marginals are summed): bytes and work add up.
   double largest_conv = 0.0;
-  for (std::size_t j = 0; j < target.intervals.size(); ++j) {
-    const ManeuverInterval& in = target.intervals[j];
-    const double belief = BoxNodes(ReachAt(target, in.start), grid);
-    r.belief_bytes += kBeliefBytesPerNode * belief;
-    const coverage_detail::KernelNodeCounts counts =
-        coverage_detail::KernelNodeCountsFor(in.heading, in.speed, in.Duration(), 0.5 * grid.cell);
-    if (counts.heading * counts.speed > r.kernel_nodes) {
-      r.kernel_nodes = counts.heading * counts.speed;
-      r.kernel_interval = static_cast<int>(j);
-    }
-    // The convolution's output spans the belief's box plus the kernel's, before cropping.
-    const Eigen::Vector2d kernel = KernelBox(in, grid.cell);
-    const double reach = std::max(in.speed.high, 0.0) * in.Duration() / grid.cell;
-    if (!(reach <= r.reach_cells)) {  // NaN-safe: an infinite reach is kept
-      r.reach_cells = reach;
-      r.reach_interval = static_cast<int>(j);
-    }
-    const double side = std::sqrt(std::max(belief, 1.0));
-    largest_conv = std::max(largest_conv, (side + kernel.x()) * (side + kernel.y()));
-    // Every interval but the last pushes its belief to the next one.
-    if (j + 1 < target.intervals.size()) {
-      r.belief_work += ConvolutionWork(belief, in, in.Duration(), grid.cell);
+  for (std::size_t g = 0; g < scenario.targets.size(); ++g) {
+    const TargetModel& target = scenario.targets[g].model;
+    for (std::size_t j = 0; j < target.intervals.size(); ++j) {
+      const ManeuverInterval& in = target.intervals[j];
+      const double belief = BoxNodes(ReachAt(target, in.start), grid);
+      r.belief_bytes += kBeliefBytesPerNode * belief;
+      const coverage_detail::KernelNodeCounts counts = coverage_detail::KernelNodeCountsFor(
+          in.heading, in.speed, in.Duration(), 0.5 * grid.cell);
+      if (counts.heading * counts.speed > r.kernel_nodes) {
+        r.kernel_nodes = counts.heading * counts.speed;
+        r.kernel_interval = static_cast<int>(j);
+        r.kernel_group = static_cast<int>(g);
+      }
+      // The convolution's output spans the belief's box plus the kernel's, before cropping.
+      const Eigen::Vector2d kernel = KernelBox(in, grid.cell);
+      const double reach = std::max(in.speed.high, 0.0) * in.Duration() / grid.cell;
+      if (!(reach <= r.reach_cells)) {  // NaN-safe: an infinite reach is kept
+        r.reach_cells = reach;
+        r.reach_interval = static_cast<int>(j);
+        r.reach_group = static_cast<int>(g);
+      }
+      const double side = std::sqrt(std::max(belief, 1.0));
+      largest_conv = std::max(largest_conv, (side + kernel.x()) * (side + kernel.y()));
+      // Every interval but the last pushes its belief to the next one.
+      if (j + 1 < target.intervals.size()) {
+        r.belief_work += ConvolutionWork(belief, in, in.Duration(), grid.cell);
+      }
     }
   }
   r.scratch_bytes_per_thread = kScratchBytesPerNode * largest_conv;
@@ -268,23 +273,28 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets,
   if (marginal_times > 0) {
     const double samples = std::min(marginal_times, static_cast<double>(kMarginalSamples));
     const double span = scenario.tf - scenario.t0;
-    // The fast path convolves on a grid `c` times coarser (CoverageModel::Build's choice):
-    // boxes and kernels have c^2 times fewer nodes each.
-    const double c = coverage_detail::SigmaMin(target) >= 3.0 * grid.cell ? 2.0 : 1.0;
     double sum = 0.0;
     double work = 0.0;
-    for (double k = 1; k <= samples; ++k) {
-      const double t = scenario.t0 + span * k / samples;
-      const double nodes = BoxNodes(ReachAt(target, t), grid);
-      sum += nodes;
-      const int j = target.IntervalAt(t);
-      const ManeuverInterval& in = target.intervals[j];
-      const double tau = std::clamp(t - in.start, 0.0, in.Duration());
-      const double coef_nodes = BoxNodes(ReachAt(target, in.start), grid) / (c * c);
-      work += ConvolutionWork(coef_nodes, in, tau, c * grid.cell) + kMarginalWorkPerNode * nodes;
+    for (const TargetGroup& group : scenario.targets) {
+      const TargetModel& target = group.model;
+      // The fast path convolves on a grid `c` times coarser (CoverageModel::Build's choice):
+      // boxes and kernels have c^2 times fewer nodes each.
+      const double c = coverage_detail::SigmaMin(target) >= 3.0 * grid.cell ? 2.0 : 1.0;
+      for (double k = 1; k <= samples; ++k) {
+        const double t = scenario.t0 + span * k / samples;
+        const double nodes = BoxNodes(ReachAt(target, t), grid);
+        sum += nodes;
+        const int j = target.IntervalAt(t);
+        const ManeuverInterval& in = target.intervals[j];
+        const double tau = std::clamp(t - in.start, 0.0, in.Duration());
+        const double coef_nodes = BoxNodes(ReachAt(target, in.start), grid) / (c * c);
+        work += ConvolutionWork(coef_nodes, in, tau, c * grid.cell) + kMarginalWorkPerNode * nodes;
+      }
     }
+    // Several groups: each group's table, and their sum.
+    const double tables = scenario.targets.size() > 1 ? 2.0 : 1.0;
     r.marginal_bytes =
-        marginal_times * (kMarginalOverheadBytes + kMarginalBytesPerNode * sum / samples);
+        tables * marginal_times * (kMarginalOverheadBytes + kMarginalBytesPerNode * sum / samples);
     r.marginal_work = marginal_times * work / samples;
   }
   return r;
@@ -300,11 +310,14 @@ double EstimateCoverageFieldBytes(const Scenario& scenario, int num_times, doubl
       std::min(static_cast<double>(num_times), static_cast<double>(kMarginalSamples));
   const double span = scenario.tf - scenario.t0;
   double sum = 0.0;
-  for (double k = 1; k <= samples; ++k) {
-    const Extent e = ReachAt(scenario.target, scenario.t0 + span * k / samples);
-    const double nx = AxisNodes(e.x, grid.x0, grid.cell, grid.nodes.x());
-    const double ny = AxisNodes(e.y, grid.y0, grid.cell, grid.nodes.y());
-    if (nx * ny > 0.0) sum += (nx + pad) * (ny + pad);
+  // The groups' summed marginal spans their boxes' union, at most the sum of their areas.
+  for (const TargetGroup& group : scenario.targets) {
+    for (double k = 1; k <= samples; ++k) {
+      const Extent e = ReachAt(group.model, scenario.t0 + span * k / samples);
+      const double nx = AxisNodes(e.x, grid.x0, grid.cell, grid.nodes.x());
+      const double ny = AxisNodes(e.y, grid.y0, grid.cell, grid.nodes.y());
+      if (nx * ny > 0.0) sum += (nx + pad) * (ny + pad);
+    }
   }
   return num_times * (kMarginalOverheadBytes + 4.0 * sum / samples);
 }
@@ -318,7 +331,7 @@ void CheckScenarioResources(const Scenario& scenario) {
                " (start placement compares every pair); use fewer or smaller groups");
   }
   const CoverageSettings settings = CoverageSettings::FromScenario(scenario);
-  const ResourceEstimate r = EstimateResources(scenario);
+  const ResourceEstimate r = EstimateResources(scenario, scenario.NumTargets());
   if (!(r.grid_nodes <= limits::kMaxGridNodes)) {
     const Eigen::Vector2d nodes = coverage_detail::BeliefGridNodes(scenario.region, settings);
     // A margin given in the file is to blame when the region alone would fit.
@@ -342,26 +355,29 @@ void CheckScenarioResources(const Scenario& scenario) {
                DescribeCount(limits::kMaxGridNodes) + ": " + CellAdvice(scenario, settings) +
                ", or lower coverage.margin");
   }
-  const double sigma_min = coverage_detail::SigmaMin(scenario.target);
-  if (!(1.5 * settings.cell_size / sigma_min <= limits::kMaxGaussianSubsamples)) {
-    Refuse(scenario, "target.initial_position.covariance",
-           "its smallest standard deviation, " + DescribeCount(sigma_min) + " m, is below " +
-               DescribeCount(1.5 / limits::kMaxGaussianSubsamples) + " of the belief cell (" +
-               DescribeCount(settings.cell_size) +
-               " m), which cell-averaging cannot resolve: widen the covariance or lower "
-               "coverage.cell_size");
+  for (const TargetGroup& group : scenario.targets) {
+    const double sigma_min = coverage_detail::SigmaMin(group.model);
+    if (!(1.5 * settings.cell_size / sigma_min <= limits::kMaxGaussianSubsamples)) {
+      Refuse(scenario, group.key_path + ".initial_position.covariance",
+             "its smallest standard deviation, " + DescribeCount(sigma_min) + " m, is below " +
+                 DescribeCount(1.5 / limits::kMaxGaussianSubsamples) + " of the belief cell (" +
+                 DescribeCount(settings.cell_size) +
+                 " m), which cell-averaging cannot resolve: widen the covariance or lower "
+                 "coverage.cell_size");
+    }
   }
+  const auto interval_key = [&](int group, int interval) {
+    return scenario.targets[group].key_path + ".intervals[" + std::to_string(interval) + "]";
+  };
   if (!(r.reach_cells <= limits::kMaxReachCells)) {
-    const std::string key = "target.intervals[" + std::to_string(r.reach_interval) + "]";
-    Refuse(scenario, key,
+    Refuse(scenario, interval_key(r.reach_group, r.reach_interval),
            "the target may move " + DescribeCount(r.reach_cells * settings.cell_size) +
                " m in this interval, " + DescribeCount(r.reach_cells) + " grid cells of " +
                DescribeCount(settings.cell_size) + " m, more than the limit of " +
                DescribeCount(limits::kMaxReachCells) + ": lower its top speed or shorten it");
   }
   if (!(r.kernel_nodes <= limits::kMaxKernelNodes)) {
-    const std::string key = "target.intervals[" + std::to_string(r.kernel_interval) + "]";
-    Refuse(scenario, key,
+    Refuse(scenario, interval_key(r.kernel_group, r.kernel_interval),
            "the target's displacement over this interval spans " + DescribeCount(r.kernel_nodes) +
                " quadrature nodes at cell " + DescribeCount(settings.cell_size) +
                " m, more than the limit of " + DescribeCount(limits::kMaxKernelNodes) +
@@ -391,12 +407,37 @@ void CheckScenarioResources(const Scenario& scenario) {
                " (hours of simulation): use a longer time_step, fewer vehicles, or larger hulls "
                "(a sub-step moves a hull at most its diameter)");
   }
+  const double particle_bytes = static_cast<double>(scenario.belief.particles) *
+                                scenario.NumTargets() * limits::kBeliefBytesPerParticle;
+  if (!(particle_bytes <= limits::kMaxBeliefBytes)) {
+    const bool given = scenario.locations.count("belief.particles") > 0;
+    Refuse(scenario, given ? "belief.particles" : "targets",
+           DescribeCount(scenario.belief.particles) + " particles x " +
+               std::to_string(scenario.NumTargets()) + " targets need about " +
+               DescribeBytes(particle_bytes) + " for the beliefs, more than the limit of " +
+               DescribeBytes(limits::kMaxBeliefBytes) + ": use fewer particles or targets");
+  }
   if (!(r.mission_bytes + r.belief_bytes <= limits::kMemoryBytes)) {
     Refuse(scenario, "time_step",
            "a mission record of " + std::to_string(scenario.NumSteps()) + " steps x " +
                DescribeCount(n) + " vehicles needs about " + DescribeBytes(r.mission_bytes) +
                ", more than the limit of " + DescribeBytes(limits::kMemoryBytes) +
                ": use a longer time_step or fewer vehicles");
+  }
+}
+
+void CheckBeliefWork(const Scenario& scenario, double num_targets) {
+  const double work = static_cast<double>(scenario.belief.particles) * num_targets *
+                      scenario.NumSensors() * scenario.NumSteps();
+  if (!(work <= limits::kMaxBeliefWork)) {
+    const bool given = scenario.locations.count("belief.particles") > 0;
+    Refuse(scenario, given ? "belief.particles" : "sensors",
+           "the beliefs of " + DescribeCount(num_targets) + " targets x " +
+               DescribeCount(scenario.belief.particles) + " particles, tested against " +
+               std::to_string(scenario.NumSensors()) + " looks at each of " +
+               std::to_string(scenario.NumSteps()) + " steps, take " + DescribeCount(work) +
+               " evaluations, more than the limit of " + DescribeCount(limits::kMaxBeliefWork) +
+               ": use fewer particles (belief.particles), targets, sensors or steps");
   }
 }
 

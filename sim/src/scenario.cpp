@@ -45,6 +45,27 @@ SourceLocation Scenario::Where(const std::string& key) const {
   return it != locations.end() ? it->second : SourceLocation{source_file, 0, 0};
 }
 
+int Scenario::NumTargets() const {
+  int n = 0;
+  for (const TargetGroup& g : targets) n += g.count;
+  return n;
+}
+
+int Scenario::GroupOfTarget(int m) const {
+  const int total = NumTargets();
+  if (total <= 0 || m < 0) throw std::out_of_range("Scenario: no target " + std::to_string(m));
+  m %= total;
+  for (std::size_t g = 0; g < targets.size(); ++g) {
+    if (m < targets[g].count) return static_cast<int>(g);
+    m -= targets[g].count;
+  }
+  return static_cast<int>(targets.size()) - 1;  // not reached: m < total
+}
+
+const TargetModel& Scenario::TargetModelOf(int m) const {
+  return targets[GroupOfTarget(m)].model;
+}
+
 int Scenario::NumSteps() const {
   return static_cast<int>(std::lround((tf - t0) / time_step));
 }

@@ -18,6 +18,9 @@ namespace {
 constexpr double kTimeTolerance = 1e-9;       // absolute, on interval boundaries
 constexpr double kStepTolerance = 1e-9;       // relative, on (tf - t0) / time_step
 constexpr double kSymmetryTolerance = 1e-12;  // relative, on the covariance
+constexpr const char* kTargetLimitReason =
+    "each target is a track flown through every step and, in closed loop, a belief updated "
+    "with every look";
 
 std::string Fmt(double value) {
   return DescribeNumber(value);
@@ -158,11 +161,28 @@ Eigen::Matrix2d ReadCovariance(const YamlValue& value) {
   return c;
 }
 
-// `locations` gets each interval's place, for checks after loading.
-TargetModel ReadTarget(const YamlValue& value, double t0, double tf,
+// `locations` gets each interval's place, for checks after loading. An item of `targets:` may
+// also say how many iid copies of the model it stands for (`count`).
+TargetGroup ReadTarget(const YamlValue& value, bool in_list, double t0, double tf,
                        std::map<std::string, SourceLocation>& locations) {
-  YamlMap map(value, {"initial_position", "intervals"});
-  TargetModel target;
+  YamlMap map(value, in_list ? std::vector<std::string>{"count", "initial_position", "intervals"}
+                             : std::vector<std::string>{"initial_position", "intervals"});
+  TargetGroup group;
+  group.key_path = value.Path();
+  locations[value.Path()] = value.Where();
+  if (in_list) {
+    if (const auto count = map.Optional("count")) {
+      const std::uint64_t c = count->AsUnsigned();
+      if (c < 1) count->Fail("must be at least 1, got 0");
+      if (!(static_cast<double>(c) <= limits::kMaxTargets)) {
+        count->Fail("must be at most " + Fmt(limits::kMaxTargets) + ", got " +
+                    Fmt(static_cast<double>(c)) + " (" + kTargetLimitReason + ")");
+      }
+      group.count = static_cast<int>(c);
+      locations[count->Path()] = count->Where();
+    }
+  }
+  TargetModel& target = group.model;
   {
     YamlMap initial(map.Required("initial_position"), {"mean", "covariance"});
     target.initial_mean = initial.Required("mean").AsVector2();
@@ -213,7 +233,69 @@ TargetModel ReadTarget(const YamlValue& value, double t0, double tf,
     expected_start = interval.end;
   }
   map.Finish();
-  return target;
+  return group;
+}
+
+// `target:` (one model) or `targets:` (a non-empty list of them, each with an optional count),
+// exactly one of the two.
+std::vector<TargetGroup> ReadTargets(YamlMap& root, Scenario& scenario) {
+  const std::optional<YamlValue> one = root.Optional("target");
+  const std::optional<YamlValue> list = root.Optional("targets");
+  if (one && list) {
+    list->Fail("give either target (one model) or targets (a list of models), not both");
+  }
+  if (!one && !list) {
+    root.Self().Fail("missing required key 'target' (one target model) or 'targets' (a list)");
+  }
+  const YamlValue& value = one ? *one : *list;
+  scenario.locations[one ? "target" : "targets"] = value.Where();
+  std::vector<TargetGroup> groups;
+  if (one) {
+    groups.push_back(ReadTarget(*one, false, scenario.t0, scenario.tf, scenario.locations));
+    return groups;
+  }
+  if (!list->IsList() || list->AsList().empty()) {
+    list->Fail("expected a non-empty list of target models, got " + list->Describe());
+  }
+  double total = 0.0;
+  for (const YamlValue& item : list->AsList()) {
+    groups.push_back(ReadTarget(item, true, scenario.t0, scenario.tf, scenario.locations));
+    total += groups.back().count;
+    if (total > limits::kMaxTargets) {
+      item.Fail("brings the targets to " + Fmt(total) + ", more than the limit of " +
+                Fmt(limits::kMaxTargets) + " (" + kTargetLimitReason + ")");
+    }
+  }
+  return groups;
+}
+
+// The particle belief a run keeps of each target when its planner or its rendering asks.
+BeliefSettings ReadBelief(const YamlValue& value,
+                          std::map<std::string, SourceLocation>& locations) {
+  YamlMap map(value, {"particles", "resample_threshold"});
+  BeliefSettings belief;
+  if (const auto particles = map.Optional("particles")) {
+    const std::uint64_t n = particles->AsUnsigned();
+    if (n < 1) particles->Fail("must be at least 1, got 0");
+    if (!(static_cast<double>(n) <= limits::kMaxBeliefParticles)) {
+      particles->Fail("must be at most " + Fmt(limits::kMaxBeliefParticles) + " per target, got " +
+                      Fmt(static_cast<double>(n)));
+    }
+    belief.particles = static_cast<int>(n);
+    locations[particles->Path()] = particles->Where();
+  }
+  if (const auto threshold = map.Optional("resample_threshold")) {
+    const double f = threshold->AsNumber();
+    if (!(f > 0.0 && f <= 1.0)) {
+      threshold->Fail(
+          "must be in (0, 1] (resample when the effective sample size falls below "
+          "this fraction of the particles), got " +
+          Fmt(f));
+    }
+    belief.resample_threshold = f;
+  }
+  map.Finish();
+  return belief;
 }
 
 // What a vehicle model is checked against: the scenario's horizon, step and region, and the
@@ -351,7 +433,8 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Scenario& scen
   std::vector<SensorSpec> sensors;
   std::vector<PlacedHull> placed;
   for (const auto& group : groups) {
-    YamlMap map(group, {"count", "fov_radius", "hull_radius", "dynamics", "initial_positions"});
+    YamlMap map(group, {"count", "fov_radius", "detection_probability", "false_alarm_rate",
+                        "hull_radius", "dynamics", "initial_positions"});
     const YamlValue count_value = map.Required("count");
     const std::uint64_t count = count_value.AsUnsigned();
     if (count < 1) count_value.Fail("must be at least 1, got 0");
@@ -364,6 +447,21 @@ std::vector<SensorSpec> ReadSensors(const YamlValue& value, const Scenario& scen
     }
     SensorSpec spec;
     spec.fov_radius = Positive(map.Required("fov_radius"));
+    if (const auto pd = map.Optional("detection_probability")) {
+      spec.detection_probability = pd->AsNumber();
+      if (!(spec.detection_probability >= 0.0 && spec.detection_probability <= 1.0)) {
+        pd->Fail("must be a probability in [0, 1], got " + Fmt(spec.detection_probability));
+      }
+    }
+    if (const auto rate = map.Optional("false_alarm_rate")) {
+      spec.false_alarm_rate = NonNegative(*rate);
+      if (!(spec.false_alarm_rate <= limits::kMaxFalseAlarmRate)) {
+        rate->Fail("must be at most " + Fmt(limits::kMaxFalseAlarmRate) +
+                   " false detections per step, got " + Fmt(spec.false_alarm_rate) +
+                   " (beyond it a sensor reports at practically every step, and each false "
+                   "alarm is a recorded event)");
+      }
+    }
     const std::optional<YamlValue> hull = map.Optional("hull_radius");
     if (hull) {
       spec.hull_radius = Positive(*hull);
@@ -461,7 +559,7 @@ CoverageGridSpec ReadCoverage(const YamlValue& value,
 Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name) {
   const YamlValue document = ParseYamlDocument(yaml_text, name);
   YamlMap root(document, {"name", "description", "seed", "region", "horizon", "time_step", "target",
-                          "sensors", "planner", "coverage"});
+                          "targets", "sensors", "planner", "coverage", "belief"});
   Scenario scenario;
   scenario.source_file = name;
   const YamlValue name_value = root.Required("name");
@@ -479,11 +577,15 @@ Scenario LoadScenarioText(const std::string& yaml_text, const std::string& name)
   scenario.region = ReadRegion(located("region"));
   ReadHorizon(located("horizon"), scenario);
   ReadTimeStep(located("time_step"), scenario);
-  scenario.target = ReadTarget(located("target"), scenario.t0, scenario.tf, scenario.locations);
+  scenario.targets = ReadTargets(root, scenario);
   scenario.sensors = ReadSensors(located("sensors"), scenario);
   scenario.planner = ReadPlanner(root.Required("planner"));
   if (const auto coverage = root.Optional("coverage")) {
     scenario.coverage = ReadCoverage(*coverage, scenario.locations);
+  }
+  if (const auto belief = root.Optional("belief")) {
+    scenario.locations["belief"] = belief->Where();
+    scenario.belief = ReadBelief(*belief, scenario.locations);
   }
   root.Finish();
   // Last, once every size is known: refuses what would not fit in memory or time.

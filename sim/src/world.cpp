@@ -2,15 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "physics.hpp"
+#include "trackcover/sim/random.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::sim {
 
 World::World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_positions,
-             std::vector<TargetTrack> targets)
-    : scenario_(scenario), targets_(std::move(targets)) {
+             std::vector<TargetTrack> targets, const WorldOptions& options)
+    : scenario_(scenario),
+      seed_(options.seed.value_or(scenario.seed)),
+      targets_(std::move(targets)) {
   const int n = scenario.NumSensors();
   if (static_cast<int>(initial_positions.size()) != n) {
     throw std::invalid_argument("World: one initial position per sensor is required");
@@ -35,6 +40,18 @@ World::World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_
   planned_next_.assign(n, Eigen::Vector2d::Zero());
   positions_before_.assign(n, Eigen::Vector2d::Zero());
   physics_ = std::make_unique<PhysicsWorld>(scenario.region, hull_radii, initial_positions);
+  for (const SensorSpec& sensor : scenario.sensors) {
+    random_detections_ =
+        random_detections_ || sensor.detection_probability < 1.0 || sensor.false_alarm_rate > 0.0;
+  }
+  if (options.beliefs) {
+    CheckBeliefWork(scenario_, static_cast<double>(targets_.size()));
+    state_.beliefs.reserve(targets_.size());
+    for (std::size_t m = 0; m < targets_.size(); ++m) {
+      state_.beliefs.emplace_back(scenario.TargetModelOf(static_cast<int>(m)), scenario.belief,
+                                  MakeStream(seed_, kStreamBelief, m));
+    }
+  }
 }
 
 World::~World() = default;
@@ -53,6 +70,10 @@ const StepEvents& World::Step(Planner& planner) {
   observation.time = state_.time;
   observation.vehicle_states = state_.vehicle_states;
   observation.detections_so_far = state_.detections;
+  observation.last_looks = state_.looks;
+  observation.beliefs = state_.beliefs;
+  observation.new_detection = std::any_of(state_.looks.begin(), state_.looks.end(),
+                                          [](const Look& look) { return look.detected; });
   std::fill(controls_.begin(), controls_.end(), Eigen::Vector2d::Zero());
   planner.Act(observation, controls_);
   for (Eigen::Vector2d& u : controls_) {
@@ -93,24 +114,68 @@ const StepEvents& World::Step(Planner& planner) {
     state_.target_positions[m] = targets_[m].PositionAt(next_time);
   }
 
-  // 6. Detections (eq. 3) as events.
+  // 6. Detections (eq. 3, with the sensor model) as events, and each sensor's look.
   RecordDetections();
+  // 7. The beliefs learn from the looks.
+  UpdateBeliefs();
   return events_;
 }
 
 void World::RecordDetections() {
   const int n = scenario_.NumSensors();
+  state_.looks.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const SensorSpec& sensor = scenario_.sensors[i];
+    Look& look = state_.looks[i];
+    look.position = state_.vehicle_states[i].head<2>();
+    look.radius = sensor.fov_radius;
+    look.detection_probability = sensor.detection_probability;
+    look.false_alarm_rate = sensor.false_alarm_rate;
+    look.detected = false;
+  }
+  // One stream per step, and in it a fixed number of draws: one per (target, sensor) pair,
+  // then per sensor its false alarms. The paper's Boolean model (pd 1, no false alarm) draws
+  // nothing, so such runs are what they were before the sensor model existed.
+  std::mt19937_64 rng;
+  if (random_detections_) {
+    rng = MakeStream(seed_, kStreamDetections, static_cast<std::uint64_t>(state_.step));
+  }
+  auto record = [&](int i, int target, const Eigen::Vector2d& where) {
+    const DetectionEvent event{state_.step, state_.time, i, target, where};
+    events_.detections.push_back(event);
+    state_.detections.push_back(event);
+    state_.looks[i].detected = true;
+  };
   for (std::size_t m = 0; m < targets_.size(); ++m) {
     const Eigen::Vector2d& x = state_.target_positions[m];
     for (int i = 0; i < n; ++i) {
+      const double u = random_detections_ ? UniformOpen01(rng) : 0.0;
       const double r = scenario_.sensors[i].fov_radius;
-      if ((state_.vehicle_states[i].head<2>() - x).squaredNorm() <= r * r) {
-        const DetectionEvent event{state_.step, state_.time, i, static_cast<int>(m)};
-        events_.detections.push_back(event);
-        state_.detections.push_back(event);
+      if ((state_.looks[i].position - x).squaredNorm() <= r * r &&
+          u < scenario_.sensors[i].detection_probability) {
+        record(i, static_cast<int>(m), x);
       }
     }
   }
+  if (!random_detections_) return;
+  for (int i = 0; i < n; ++i) {
+    const double rate = scenario_.sensors[i].false_alarm_rate;
+    const int count = PoissonCount(rate, UniformOpen01(rng));
+    const double r = scenario_.sensors[i].fov_radius;
+    for (int f = 0; f < count; ++f) {
+      // Uniform in the disk: radius r sqrt(u), angle 2 pi v.
+      const double rho = r * std::sqrt(UniformOpen01(rng));
+      const double phi = 2.0 * std::numbers::pi * UniformOpen01(rng);
+      record(i, DetectionEvent::kFalseAlarm,
+             state_.looks[i].position + rho * Eigen::Vector2d(std::cos(phi), std::sin(phi)));
+    }
+  }
+}
+
+void World::UpdateBeliefs() {
+  if (state_.beliefs.empty()) return;
+  for (TargetBelief& belief : state_.beliefs) belief.PredictTo(state_.time);
+  sim::UpdateBeliefs(state_.beliefs, state_.looks);
 }
 
 }  // namespace trackcover::sim

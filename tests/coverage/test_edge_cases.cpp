@@ -101,7 +101,7 @@ TEST_CASE("disks straddling the region boundary see the mass beyond it", "[cover
 TEST_CASE("heading support across +-pi (open_field_normal.yaml): exact vs sampling, gradients",
           "[coverage][edge]") {
   const sim::Scenario scenario = testing::LoadShippedScenario("open_field_normal.yaml");
-  const sim::TargetModel& target = scenario.target;
+  const sim::TargetModel& target = scenario.targets[0].model;
   REQUIRE(target.intervals[0].heading.low < std::numbers::pi);
   REQUIRE(target.intervals[0].heading.high > std::numbers::pi);
   const sim::CoverageModel model = sim::CoverageModel::Build(scenario);

@@ -44,9 +44,9 @@ TEST_CASE("exact P_d matches 10^6 sampled tracks of the paper's model, fast path
           "[coverage][sampling]") {
   const sim::Scenario scenario = testing::PaperFig5Scenario();
   const sim::CoverageModel model = sim::CoverageModel::Build(scenario);
-  const std::vector<testing::Query> queries = PaperQueries(scenario.target);
+  const std::vector<testing::Query> queries = PaperQueries(scenario.targets[0].model);
   const std::vector<testing::SampledP> sampled = testing::SampleDetection(
-      scenario.target, queries, testing::FullOrSlice(1000000, 200000), 20240601);
+      scenario.targets[0].model, queries, testing::FullOrSlice(1000000, 200000), 20240601);
 
   std::vector<double> times;
   for (const auto& q : queries) times.push_back(q.t);
@@ -54,7 +54,7 @@ TEST_CASE("exact P_d matches 10^6 sampled tracks of the paper's model, fast path
 
   int small = 0;
   int large = 0;
-  std::vector<int> per_interval(scenario.target.intervals.size(), 0);
+  std::vector<int> per_interval(scenario.targets[0].model.intervals.size(), 0);
   for (std::size_t q = 0; q < queries.size(); ++q) {
     const testing::Query& query = queries[q];
     const double exact = model.ExactPd(query.t, query.s, query.r);
@@ -67,7 +67,7 @@ TEST_CASE("exact P_d matches 10^6 sampled tracks of the paper's model, fast path
     CHECK(std::abs(quick - exact) <= 0.02 * exact);
     small += sampled[q].p < 0.01 ? 1 : 0;
     large += sampled[q].p > 0.5 ? 1 : 0;
-    ++per_interval[scenario.target.IntervalAt(query.t)];
+    ++per_interval[scenario.targets[0].model.IntervalAt(query.t)];
   }
   // The spread the check is meant to have: tails and cores, every interval.
   CHECK(queries.size() >= 30);

@@ -98,7 +98,7 @@ TEST_CASE("grid settings come from the scenario or its coverage block", "[covera
   CHECK(model.PrecomputeSeconds() > 0.0);
   sim::CoverageSettings bad;
   bad.cell_size = 0.0;
-  CHECK_THROWS_AS(sim::CoverageModel::Build(scenario.target, scenario.region, bad),
+  CHECK_THROWS_AS(sim::CoverageModel::Build(scenario.targets[0].model, scenario.region, bad),
                   std::invalid_argument);
 }
 

@@ -16,7 +16,7 @@ bool KeepsPromises(const trackcover::sim::Scenario& s) {
   if (s.name.empty() || s.sensors.empty() || s.planner.name.empty()) return false;
   if (!(s.tf > s.t0) || !(s.time_step > 0.0) || s.NumSteps() < 1) return false;
   if (!(s.region.x_max > s.region.x_min) || !(s.region.y_max > s.region.y_min)) return false;
-  const auto& intervals = s.target.intervals;
+  const auto& intervals = s.targets[0].model.intervals;
   if (intervals.empty() || intervals.front().start != s.t0 || intervals.back().end != s.tf) {
     return false;
   }

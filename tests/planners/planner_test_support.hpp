@@ -33,14 +33,14 @@ inline sim::Scenario StillTargetScenario(const Eigen::Vector2d& mean, double var
   s.t0 = 0.0;
   s.tf = tf;
   s.time_step = 0.1;
-  s.target.initial_mean = mean;
-  s.target.initial_covariance = variance * Eigen::Matrix2d::Identity();
+  s.targets[0].model.initial_mean = mean;
+  s.targets[0].model.initial_covariance = variance * Eigen::Matrix2d::Identity();
   sim::ManeuverInterval still;
   still.start = 0.0;
   still.end = tf;
   still.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
   still.speed = sim::ScalarDistribution::Uniform(0.0, max_speed);
-  s.target.intervals = {still};
+  s.targets[0].model.intervals = {still};
   return s;
 }
 

@@ -106,7 +106,7 @@ TEST_CASE("site planners drive every vehicle onto its site within the bounds", "
       sensor.dynamics = sim::VehicleDynamics::DoubleIntegrator(5.0, 0.2);
     }
     scenario.tf = 30.0;
-    scenario.target.intervals.back().end = 30.0;
+    scenario.targets[0].model.intervals.back().end = 30.0;
     planners::SitePlanner planner(
         "grid",
         [](const sim::Scenario& s, const auto&) { return planners::GridSites(s.region, 6); }, 1e-3);

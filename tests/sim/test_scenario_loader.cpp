@@ -139,9 +139,9 @@ TEST_CASE("loader: the base test scenario loads with every value", "[scenario_lo
   CHECK(s.region.x_max == 100.0);
   CHECK(s.region.y_min == -50.0);
   CHECK(s.NumSteps() == 40);
-  CHECK(s.target.initial_covariance(0, 1) == 1.0);
-  REQUIRE(s.target.intervals.size() == 2);
-  const auto& second = s.target.intervals[1];
+  CHECK(s.targets[0].model.initial_covariance(0, 1) == 1.0);
+  REQUIRE(s.targets[0].model.intervals.size() == 2);
+  const auto& second = s.targets[0].model.intervals[1];
   CHECK(second.start == 10.0);
   CHECK(second.end == 20.0);
   CHECK(second.heading.kind == DistributionKind::kTruncatedNormal);
@@ -193,16 +193,17 @@ TEST_CASE("loader: paper_fig5 is exactly Table I", "[scenario_loader]") {
   CHECK(s.t0 == 0.0);
   CHECK(s.tf == 50.0);
   CHECK(s.NumSteps() == 500);
-  CHECK(s.target.initial_mean == Eigen::Vector2d(20.0, 180.0));
-  CHECK(s.target.initial_covariance == Eigen::Matrix2d(Eigen::Vector2d(10.0, 10.0).asDiagonal()));
-  REQUIRE(s.target.intervals.size() == 5);
+  CHECK(s.targets[0].model.initial_mean == Eigen::Vector2d(20.0, 180.0));
+  CHECK(s.targets[0].model.initial_covariance ==
+        Eigen::Matrix2d(Eigen::Vector2d(10.0, 10.0).asDiagonal()));
+  REQUIRE(s.targets[0].model.intervals.size() == 5);
   const double heading_low[5] = {-M_PI / 3, -M_PI / 16, M_PI / 2, -M_PI / 2, -M_PI / 8};
   const double heading_high[5] = {-M_PI / 6, M_PI / 16, 2 * M_PI / 3, -M_PI / 3, M_PI / 8};
   const double speed_low[5] = {13, 18, 11, 21, 10};
   const double speed_high[5] = {16, 22, 14, 26, 14};
   for (int j = 0; j < 5; ++j) {
     INFO("interval " << j);
-    const auto& interval = s.target.intervals[static_cast<std::size_t>(j)];
+    const auto& interval = s.targets[0].model.intervals[static_cast<std::size_t>(j)];
     CHECK(interval.start == 10.0 * j);
     CHECK(interval.end == 10.0 * (j + 1));
     CHECK(interval.heading.kind == DistributionKind::kUniform);
@@ -232,8 +233,8 @@ TEST_CASE("loader: paper_fig5 is exactly Table I", "[scenario_loader]") {
 TEST_CASE("loader: open_field_normal and double_integrator", "[scenario_loader]") {
   const Scenario open = LoadScenarioFile(ScenarioPath("open_field_normal.yaml"));
   CHECK(open.NumSensors() == 12);
-  CHECK(open.target.initial_covariance(0, 1) != 0.0);
-  const auto& first = open.target.intervals.at(0).heading;
+  CHECK(open.targets[0].model.initial_covariance(0, 1) != 0.0);
+  const auto& first = open.targets[0].model.intervals.at(0).heading;
   CHECK(first.kind == DistributionKind::kTruncatedNormal);
   CHECK(first.mean == M_PI);
   CHECK(first.low < M_PI);
@@ -252,7 +253,7 @@ TEST_CASE("loader: open_field_normal and double_integrator", "[scenario_loader]"
 TEST_CASE("loader: angle strings", "[scenario_loader]") {
   auto heading_low = [](const std::string& angle) {
     const std::string text = Replace(kBase, "low: -pi/3", "low: " + angle);
-    return LoadScenarioText(text, kFile).target.intervals[0].heading.low;
+    return LoadScenarioText(text, kFile).targets[0].model.intervals[0].heading.low;
   };
   CHECK(heading_low("-pi/3") == -M_PI / 3);
   CHECK(heading_low("-pi") == -M_PI);
@@ -449,7 +450,7 @@ TEST_CASE("loader: maneuvering intervals must cover the horizon exactly", "[scen
   SECTION("within the tolerance the cover is snapped exact") {
     const Scenario s =
         LoadScenarioText(Replace(kBase, "- start: 10", "- start: 10.0000000000001"), kFile);
-    CHECK(s.target.intervals[1].start == s.target.intervals[0].end);
+    CHECK(s.targets[0].model.intervals[1].start == s.targets[0].model.intervals[0].end);
   }
   SECTION("empty list") {
     const auto pos = kBase.find("  intervals:\n");
@@ -828,4 +829,98 @@ TEST_CASE("loader: a truncated normal's support lies a finite number of sd from 
       kFile));
   CheckEdit("mean: 3, sd: 1, low: 0", "mean: 3, sd: 1e-320, low: 0", 18, "1e-320",
             "target.intervals[1].speed.sd", "is too small for the support");
+}
+
+TEST_CASE("loader: the sensor model's detection probability and false-alarm rate",
+          "[scenario_loader]") {
+  const Scenario defaults = LoadScenarioText(kBase, kFile);
+  CHECK(defaults.sensors[0].detection_probability == 1.0);
+  CHECK(defaults.sensors[0].false_alarm_rate == 0.0);
+  const Scenario s = LoadScenarioText(
+      Replace(kBase, "    fov_radius: 5\n",
+              "    fov_radius: 5\n    detection_probability: 0.9\n    false_alarm_rate: 0.02\n"),
+      kFile);
+  CHECK(s.sensors[1].detection_probability == 0.9);
+  CHECK(s.sensors[0].false_alarm_rate == 0.02);
+  CHECK(s.sensors[2].detection_probability == 1.0);  // the second group keeps the defaults
+  CheckEdit("fov_radius: 5\n", "fov_radius: 5\n    detection_probability: 1.5\n", 22, "1.5",
+            "sensors[0].detection_probability", "must be a probability in [0, 1], got 1.5");
+  CheckEdit("fov_radius: 5\n", "fov_radius: 5\n    false_alarm_rate: -1\n", 22, "-1",
+            "sensors[0].false_alarm_rate", "must be >= 0, got -1");
+  CheckEdit("fov_radius: 5\n", "fov_radius: 5\n    false_alarm_rate: 11\n", 22, "11",
+            "sensors[0].false_alarm_rate", "must be at most 10 false detections per step");
+}
+
+namespace {
+
+// kBase's target model as an item of `targets:` (lines 7-18 two spaces deeper, the first one
+// "  - initial_position:").
+std::string TargetItem() {
+  const auto from = kBase.find("  initial_position:");
+  const std::string model = kBase.substr(from, kBase.find("sensors:\n") - from);
+  std::string item;
+  for (std::size_t begin = 0; begin < model.size();) {
+    const std::size_t end = model.find('\n', begin);
+    item += "  " + model.substr(begin, end - begin + 1);
+    begin = end + 1;
+  }
+  return item.replace(0, 4, "  - ");
+}
+
+}  // namespace
+
+TEST_CASE("loader: several targets, each a model with a count", "[scenario_loader]") {
+  const std::string item = TargetItem();
+  const std::string head = kBase.substr(0, kBase.find("target:\n"));
+  const std::string tail = kBase.substr(kBase.find("sensors:\n"));
+  const std::string two = head + "targets:\n" + item + item + "    count: 3\n" + tail;
+  const Scenario s = LoadScenarioText(two, kFile);
+  REQUIRE(s.targets.size() == 2);
+  CHECK(s.targets[0].count == 1);
+  CHECK(s.targets[1].count == 3);
+  CHECK(s.targets[1].key_path == "targets[1]");
+  CHECK(s.NumTargets() == 4);
+  CHECK(s.GroupOfTarget(0) == 0);
+  CHECK(s.GroupOfTarget(3) == 1);
+  CHECK(s.GroupOfTarget(4) == 0);  // track m follows target m mod 4
+  CHECK(s.targets[1].model.intervals.size() == 2);
+  CHECK(s.Where("targets[1].intervals[1]").line == 27);  // item 1 spans lines 19-30
+
+  SECTION("an empty list, both keys, neither key") {
+    CheckError(LoadError(head + "targets: []\n" + tail), 6, 10, "targets",
+               "expected a non-empty list of target models");
+    CheckError(LoadError(head + "targets:\n" + item + kBase.substr(kBase.find("target:\n"))), 7, 3,
+               "targets", "give either target (one model) or targets (a list of models), not both");
+    CheckError(LoadError(head + tail), 1, 1, "", "missing required key 'target'");
+  }
+  SECTION("count") {
+    CheckError(LoadError(head + "targets:\n" + item + "    count: 0\n" + tail), 19, 12,
+               "targets[0].count", "must be at least 1, got 0");
+    CheckError(LoadError(head + "targets:\n" + item + "    count: 20000\n" + tail), 19, 12,
+               "targets[0].count", "must be at most 10000");
+    // count belongs to an item of targets:, not to target:.
+    CheckError(LoadError(Replace(kBase, "target:\n", "target:\n  count: 2\n")), 7, 3,
+               "target.count", "unknown key 'count'");
+  }
+}
+
+TEST_CASE("loader: the belief section", "[scenario_loader]") {
+  CHECK(LoadScenarioText(kBase, kFile).belief.particles == 2000);
+  const Scenario s =
+      LoadScenarioText(kBase + "belief: {particles: 500, resample_threshold: 0.25}\n", kFile);
+  CHECK(s.belief.particles == 500);
+  CHECK(s.belief.resample_threshold == 0.25);
+  CheckError(LoadError(kBase + "belief: {particles: 0}\n"), 36, 21, "belief.particles",
+             "must be at least 1, got 0");
+  CheckError(LoadError(kBase + "belief: {particles: 100000000}\n"), 36, 21, "belief.particles",
+             "must be at most 1e+07 per target");
+  CheckError(LoadError(kBase + "belief: {resample_threshold: 0}\n"), 36, 30,
+             "belief.resample_threshold", "must be in (0, 1]");
+  CheckError(LoadError(kBase + "belief: {resample_threshold: 1.5}\n"), 36, 30,
+             "belief.resample_threshold", "must be in (0, 1]");
+  // Within the per-target limit, but 10^7 particles x 100 targets pass the memory limit.
+  const std::string many = kBase.substr(0, kBase.find("target:\n")) + "targets:\n" + TargetItem() +
+                           "    count: 100\n" + kBase.substr(kBase.find("sensors:\n"));
+  CHECK_THROWS_WITH(LoadScenarioText(many + "belief: {particles: 10000000}\n", kFile),
+                    Catch::Contains("belief.particles") && Catch::Contains("particles x 100 "));
 }

@@ -36,9 +36,9 @@ inline sim::Scenario SmallScenario(int n, double max_speed = 10.0) {
   interval.end = 10.0;
   interval.heading = sim::ScalarDistribution::Uniform(-0.1, 0.1);
   interval.speed = sim::ScalarDistribution::Uniform(4.0, 6.0);
-  s.target.initial_mean = {10.0, 25.0};
-  s.target.initial_covariance = Eigen::Matrix2d::Identity();
-  s.target.intervals = {interval};
+  s.targets[0].model.initial_mean = {10.0, 25.0};
+  s.targets[0].model.initial_covariance = Eigen::Matrix2d::Identity();
+  s.targets[0].model.intervals = {interval};
   for (int i = 0; i < n; ++i) {
     sim::SensorSpec sensor;
     sensor.fov_radius = 5.0;

@@ -132,8 +132,10 @@ FastCoverage FastCoverage::Sum(const std::vector<FastCoverage>& parts,
     }
     coverage_detail::CastInto(sum, &data->marginals[k]);
   }
+  // The parts' precomputation is part of the sum's.
   data->precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const FastCoverage& part : parts) data->precompute_seconds += part.PrecomputeSeconds();
   return FastCoverage(std::move(data));
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -31,7 +32,12 @@ CoverageSettings CoverageSettings::FromScenario(const Scenario& scenario) {
   }
   // Five cells per radius keep the fast path's 2.4-cell disk edge well inside the disk;
   // three per standard deviation keep the spline interpolation of f_X1 at ~1e-4.
-  const double by_sigma = coverage_detail::SigmaMin(scenario.target) / 3.0;
+  // Every group shares the grid: the narrowest start sets it.
+  double sigma_min = std::numeric_limits<double>::infinity();
+  for (const TargetGroup& group : scenario.targets) {
+    sigma_min = std::min(sigma_min, coverage_detail::SigmaMin(group.model));
+  }
+  const double by_sigma = sigma_min / 3.0;
   s.cell_size = r_min > 0.0 ? std::min(r_min / 5.0, by_sigma) : by_sigma;
   s.margin =
       std::max(4.0 * r_max, 0.1 * std::max(scenario.region.Width(), scenario.region.Height()));
@@ -40,8 +46,12 @@ CoverageSettings CoverageSettings::FromScenario(const Scenario& scenario) {
   return s;
 }
 
-CoverageModel CoverageModel::Build(const Scenario& scenario) {
-  return Build(scenario.target, scenario.region, CoverageSettings::FromScenario(scenario));
+CoverageModel CoverageModel::Build(const Scenario& scenario, int group) {
+  if (group < 0 || group >= static_cast<int>(scenario.targets.size())) {
+    throw std::out_of_range("coverage: the scenario has no target group " + std::to_string(group));
+  }
+  return Build(scenario.targets[group].model, scenario.region,
+               CoverageSettings::FromScenario(scenario));
 }
 
 CoverageModel CoverageModel::Build(const TargetModel& target, const Region& region,

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/coverage_field.hpp"
@@ -21,8 +22,12 @@ class PlanningContext {
   explicit PlanningContext(const sim::Scenario& scenario, int threads = 1);
 
   const sim::Scenario& scenario() const { return scenario_; }
+  // The first target group's coverage model (heat maps of one target); GroupCoverages has one
+  // per group (scenario.targets), all on the same grid.
   const sim::CoverageModel& Coverage() const;
-  // f_X(t_k) at the world's step times t_1 .. t_K (index k - 1).
+  const std::vector<sim::CoverageModel>& GroupCoverages() const;
+  // f_X(t_k) at the world's step times t_1 .. t_K (index k - 1). With several targets, the
+  // count-weighted sum over the groups: P_d and J count expected detections.
   const sim::FastCoverage& WorldStepCoverage() const;
   // f_X at T0 + k (Tf - T0) / steps for k = 1 .. steps (index k - 1): planners' own time grids,
   // built once per distinct `steps` and shared.
@@ -50,7 +55,7 @@ class PlanningContext {
   sim::Scenario scenario_;
   int threads_;
   mutable std::once_flag coverage_once_;
-  mutable std::unique_ptr<sim::CoverageModel> coverage_;
+  mutable std::vector<sim::CoverageModel> coverage_;  // one per target group
   mutable std::atomic<bool> coverage_built_{false};
   mutable std::mutex fast_mutex_;
   mutable std::map<int, std::unique_ptr<sim::FastCoverage>> fast_by_steps_;

@@ -39,15 +39,16 @@ struct CoverageSettings {
   int fast_coarsening = 0;
 
   // scenario.coverage where set; otherwise cell = min(r_min / 5, sigma_min / 3) (sigma_min:
-  // x1's smallest standard deviation) and margin = max(4 r_max, 10% of the region's longer
-  // side).
+  // x1's smallest standard deviation over the target groups) and margin = max(4 r_max, 10% of the
+  // region's longer side).
   static CoverageSettings FromScenario(const Scenario& scenario);
 };
 
 class CoverageModel {
  public:
   // Pushes f_X1 through every interval; throws std::invalid_argument on an unusable model.
-  static CoverageModel Build(const Scenario& scenario);
+  // A scenario's target group `group` (its first by default), on the grid all groups share.
+  static CoverageModel Build(const Scenario& scenario, int group = 0);
   static CoverageModel Build(const TargetModel& target, const Region& region,
                              const CoverageSettings& settings);
 

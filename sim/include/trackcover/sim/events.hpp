@@ -1,15 +1,20 @@
 #pragma once
 // Per-step events: transient, produced by one World::Step and replaced by the next.
+#include <Eigen/Core>
 #include <vector>
 
 namespace trackcover::sim {
 
-// Sensor `sensor` has target `target` inside its FoV at the end of step `step` (eq. 3).
+// Sensor `sensor` reports a detection at the end of step `step`: target `target` is inside its
+// FoV (eq. 3; with detection_probability < 1 only when the detection draw says so), or, with
+// target = kFalseAlarm, a false detection at a uniform point of the FoV.
 struct DetectionEvent {
+  static constexpr int kFalseAlarm = -1;
   int step = 0;  // the step that ended at `time` (1..K)
   double time = 0.0;
   int sensor = 0;
   int target = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the target's, or the false alarm's
 };
 
 // Two hulls (or a hull and the region's wall) started touching during step `step`.

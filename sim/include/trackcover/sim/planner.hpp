@@ -50,6 +50,9 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  // Whether Act reads Observation.beliefs: the world then keeps a particle belief per target
+  // (its cost is particles x targets x sensors per step), otherwise it keeps none.
+  virtual bool UsesBelief() const { return false; }
 };
 
 }  // namespace trackcover::sim

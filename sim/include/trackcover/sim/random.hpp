@@ -14,6 +14,10 @@ inline double UniformOpen01(std::mt19937_64& rng) {
 // Box-Muller from two fresh uniforms; stateless so a draw never depends on an earlier call.
 double StandardNormal(std::mt19937_64& rng);
 
+// A Poisson(mean) count by inversion of one uniform u in (0, 1): one draw whatever the count,
+// so the draws after it stay where they are. For the means a scenario allows (<= 10).
+int PoissonCount(double mean, double u);
+
 // Independent, reproducible streams for (seed, purpose, index): runs stay reproducible
 // whatever the thread count because no stream is shared.
 std::mt19937_64 MakeStream(std::uint64_t seed, std::uint64_t purpose, std::uint64_t index = 0);

@@ -73,6 +73,26 @@ inline constexpr double kMaxGaussianSubsamples = 1e4;
 // cells is 10^5 km at a 1 m cell, far beyond any region.
 inline constexpr double kMaxReachCells = 1e8;
 
+// Targets of one scenario (the counts of `targets:` summed): each is a track the world moves
+// and tests against every FoV at every step, and in closed loop a belief updated with every
+// look; 10^4 keep that under ~10^9 tests per mission at paper_fig5's sizes, and the counts ints.
+inline constexpr double kMaxTargets = 1e4;
+// Particles of one target's belief (belief.particles): 10^7 at 48 B each (plus a resampling
+// copy) is ~1 GB per target, and every look of every step visits each particle.
+inline constexpr double kMaxBeliefParticles = 1e7;
+// The beliefs' particles of all targets, particles x targets x kBeliefBytesPerParticle:
+// kept under a quarter of the memory budget, which the coverage tables and the mission record
+// share.
+inline constexpr double kBeliefBytesPerParticle = 2 * 48 + 8;  // particle, resampling copy, weight
+inline constexpr double kMaxBeliefBytes = kMemoryBytes / 4;
+// Particle-look evaluations of one mission's beliefs, particles x targets x sensors x steps
+// (each look tests every particle of every target; ~2 ns each here): 10^11 is a few minutes.
+inline constexpr double kMaxBeliefWork = 1e11;
+// Expected false detections per sensor and step (sensors[g].false_alarm_rate): at 10 a sensor
+// reports on all but e^-10 of its steps, so its looks say nothing, and each false alarm is an
+// event in the mission record (n K rate of them).
+inline constexpr double kMaxFalseAlarmRate = 10.0;
+
 // Coverage precomputation work, in multiply-adds: the belief chain (CoverageModel::Build,
 // checked at load), the time marginals (FastCoverage, CheckMarginalTable) and the planners' P_d
 // fields (CoverageField, CheckCoverageField), each check adding what comes before it. They run
@@ -120,8 +140,10 @@ struct ResourceEstimate {
   double grid_nodes = 0.0;                // belief grid, nx ny
   double kernel_nodes = 0.0;              // largest displacement-kernel quadrature of one interval
   int kernel_interval = 0;                // ... and its interval
+  int kernel_group = 0;                   // ... of this target group
   double reach_cells = 0.0;               // largest displacement of one interval, in grid cells
   int reach_interval = 0;                 // ... and its interval
+  int reach_group = 0;                    // ... of this target group
   double belief_bytes = 0.0;              // beliefs, their splines and one builder's scratch
   double vehicle_substeps = 0.0;          // n K s (s: Box2D sub-steps per step, 1 when unknown)
   double mission_bytes = 0.0;             // a mission record and its CSV text, for `num_targets`
@@ -138,6 +160,10 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets 
 // Throws ScenarioError at the scenario key to change (scenario.Where) when the scenario itself
 // passes a limit: sensors, world work, belief grid, kernels, one mission's record.
 void CheckScenarioResources(const Scenario& scenario);
+
+// Throws ScenarioError (at belief.particles, or sensors) when a mission that keeps a belief of
+// each of `num_targets` targets would pass limits::kMaxBeliefWork.
+void CheckBeliefWork(const Scenario& scenario, double num_targets);
 
 // Throws ScenarioError (at time_step, or coverage.cell_size) when FastCoverage at `num_times`
 // uniform times on `threads` workers (0: all cores) would pass the memory or the work limit, or

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "trackcover/sim/belief_settings.hpp"
 #include "trackcover/sim/target_model.hpp"
 #include "trackcover/sim/vehicle.hpp"
 
@@ -51,6 +52,10 @@ struct SensorSpec {
   double fov_radius = 5.0;   // r_i of the Boolean detection model (eq. 3)
   double hull_radius = 0.5;  // the vehicle's physical body in Box2D, not its FoV
   VehicleDynamics dynamics;
+  // The sensor model: P(detection | target in the FoV) (1: the paper's Boolean eq. 3) and the
+  // expected number of false detections per step, Poisson, uniform in the FoV.
+  double detection_probability = 1.0;
+  double false_alarm_rate = 0.0;
   // Explicit start; absent means drawn uniformly in the region from the run's seed.
   std::optional<Eigen::Vector2d> initial_position;
 };
@@ -74,6 +79,13 @@ struct CoverageGridSpec {
   std::optional<double> margin;     // m added around the region
 };
 
+// `count` iid targets of one Markov motion model.
+struct TargetGroup {
+  TargetModel model;
+  int count = 1;
+  std::string key_path = "target";  // where it was read ("target", "targets[1]"), for errors
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -83,10 +95,13 @@ struct Scenario {
   double t0 = 0.0;
   double tf = 1.0;
   double time_step = 0.1;
-  TargetModel target;
+  // Non-empty (checked at load); one default group so that code building a scenario can fill
+  // targets[0].model.
+  std::vector<TargetGroup> targets = {TargetGroup{}};
   std::vector<SensorSpec> sensors;
   PlannerSpec planner;
   CoverageGridSpec coverage;
+  BeliefSettings belief;  // the particle belief of each target, when a run keeps one
   // Where keys were read ("time_step", "sensors", "target.intervals[2]", ...), so that checks
   // after loading (resources.hpp) still point at the line to change.
   std::map<std::string, SourceLocation> locations;
@@ -94,6 +109,14 @@ struct Scenario {
   // The location of `key`, or of the file alone when it was not recorded.
   SourceLocation Where(const std::string& key) const;
   int NumSensors() const { return static_cast<int>(sensors.size()); }
+  // Targets in all groups, in group order: target m belongs to the first group whose counts
+  // reach past m.
+  int NumTargets() const;
+  int GroupOfTarget(int m) const;
+  // The model of target m mod NumTargets(): sampled track m follows it, so M tracks of a
+  // one-target scenario are M iid draws of its model and several targets' tracks cycle
+  // through them.
+  const TargetModel& TargetModelOf(int m) const;
   // K: the horizon is an integer number of world steps (checked at load).
   int NumSteps() const;
   double TimeAt(int step) const { return t0 + step * time_step; }

@@ -15,15 +15,11 @@
 #include <vector>
 
 #include "trackcover/sim/belief.hpp"
+#include "trackcover/sim/belief_settings.hpp"  // BeliefSettings
 #include "trackcover/sim/coverage.hpp"
 #include "trackcover/sim/target_model.hpp"
 
 namespace trackcover::sim {
-
-struct BeliefSettings {
-  int particles = 2000;             // N per target
-  double resample_threshold = 0.5;  // resample when ESS < threshold * N
-};
 
 struct Particle {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();

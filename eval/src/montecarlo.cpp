@@ -31,6 +31,13 @@ void SetParam(sim::PlannerSpec& planner, const std::string& key, const std::stri
 
 }  // namespace
 
+bool RandomReports(const sim::Scenario& scenario) {
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    if (sensor.detection_probability < 1.0 || sensor.false_alarm_rate > 0.0) return true;
+  }
+  return false;
+}
+
 PlannerLabel ParseLabel(const std::string& label) {
   const std::size_t n = kClosedSuffix.size();
   if (label.size() > n && label.compare(label.size() - n, n, kClosedSuffix) == 0) {
@@ -150,6 +157,11 @@ ConditionOutcome EvaluateCondition(const planners::PlanningContext& context,
     const auto metric_start = Clock::now();
     result.counts = CountTracks(flown.positions, radii, targets, &result.detections);
     result.detections.flights = 1;
+    if (RandomReports(scenario)) {
+      // The flight is the same, but what the sensors report of it is drawn by the world: each
+      // target set flies as a mission (as the closed loop's) for the world's reports of it.
+      result.detections = FlyClosedLoop(context, entry, scenario, spec.num_targets).detections;
+    }
     result.metric_seconds = seconds_since(metric_start);
     outcome.planners.push_back(std::move(result));
   }

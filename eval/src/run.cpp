@@ -32,6 +32,7 @@ JournalHeader MakeHeader(const MonteCarloRequest& request) {
   header.spec.planners = LoopLabels(request.planners, request.loop);
   header.spec.num_conditions = request.num_conditions;
   header.spec.num_targets = request.num_targets;
+  header.spec.targets_per_mission = request.scenario.NumTargets();
   header.spec.base_seed = request.scenario.seed;
   header.conditions = request.conditions;
   if (header.conditions.empty()) {

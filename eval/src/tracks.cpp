@@ -14,7 +14,7 @@ namespace trackcover::eval {
 sim::TargetTrack ConditionTrack(const sim::Scenario& scenario, std::uint64_t seed, int m) {
   std::mt19937_64 rng =
       sim::MakeStream(seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m));
-  return sim::SampleTrack(scenario.target, rng);
+  return sim::SampleTrack(scenario.TargetModelOf(m), rng);
 }
 
 TrackPositions SampleTrackPositions(const sim::Scenario& scenario, std::uint64_t seed,

@@ -37,6 +37,7 @@ py::dict MonteCarlo(const sim::Scenario& base, const std::vector<std::string>& p
   header.spec.planners = eval::ParsePlannerList(joined, registry, "planners");
   header.spec.num_conditions = initial_conditions;
   header.spec.num_targets = targets;
+  header.spec.targets_per_mission = scenario.NumTargets();
   header.spec.base_seed = scenario.seed;
   header.conditions = eval::ParseConditionList("", initial_conditions);
   header.num_steps = scenario.NumSteps();

@@ -108,7 +108,7 @@ TEST_CASE("a reacting planner flies each track in the world, and its copies fly 
   // Four sensors around where the target is expected after one step (heading about -pi/4 at
   // about 14.5 m/s), so that most tracks are reported at once.
   const Eigen::Vector2d expected =
-      scenario.target.initial_mean + 0.5 * 14.5 * Eigen::Vector2d(1.0, -1.0).normalized();
+      scenario.targets[0].model.initial_mean + 0.5 * 14.5 * Eigen::Vector2d(1.0, -1.0).normalized();
   for (int i = 0; i < 4; ++i) {
     scenario.sensors[i].initial_position =
         expected + 3.0 * Eigen::Vector2d(i % 2 ? 1 : -1, i / 2 ? 1 : -1);
@@ -150,4 +150,40 @@ TEST_CASE("a reacting planner flies each track in the world, and its copies fly 
                     &open);
   CHECK(open.first_report == copied.detections.first_report);
   CHECK(open.kept_steps != copied.detections.kept_steps);
+}
+
+TEST_CASE("with P_d < 1 and false alarms the reports are the world's draws",
+          "[montecarlo][closed-loop]") {
+  const planners::PlanningContext& context = testing::PaperFig5Context(0.5);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::PlannerEntry& grid = *registry.Find("grid");
+  sim::Scenario clean = eval::ConditionScenario(context.scenario(), "grid", 3);
+  sim::Scenario noisy = clean;
+  for (sim::SensorSpec& sensor : noisy.sensors) {
+    sensor.detection_probability = 0.5;
+    sensor.false_alarm_rate = 0.01;
+  }
+  CHECK_FALSE(eval::RandomReports(clean));
+  CHECK(eval::RandomReports(noisy));
+  const int missions = 16;
+  const eval::DetectionRecord sure = eval::FlyClosedLoop(context, grid, clean, missions).detections;
+  const eval::DetectionRecord drawn =
+      eval::FlyClosedLoop(context, grid, noisy, missions).detections;
+  // grid does not react, so the flights are the same: a report needs the target inside a FoV,
+  // and half the looks at it miss (most tracks cross a FoV within one 0.5 s step).
+  int inside = 0, reported = 0;
+  for (int m = 0; m < missions; ++m) {
+    inside += sure.first_report[m] > 0;
+    if (drawn.first_report[m] == 0) continue;
+    ++reported;
+    CHECK(sure.first_report[m] > 0);
+    CHECK(drawn.first_report[m] >= sure.first_report[m]);
+  }
+  CHECK(reported > 0);
+  CHECK(reported < inside);
+  CHECK(sure.false_detections == 0);
+  // Poisson(0.01) per sensor and step: 16 missions x 20 sensors x 100 steps, mean 320, SD 17.9.
+  const double expected = missions * 20 * 100 * 0.01;
+  CHECK(std::abs(static_cast<double>(drawn.false_detections) - expected) <
+        5.0 * std::sqrt(expected));
 }

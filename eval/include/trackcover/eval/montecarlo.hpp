@@ -23,6 +23,10 @@ namespace trackcover::eval {
 // --loop: which loops every planner is evaluated in.
 enum class LoopMode { kOpen, kClosed, kBoth };
 
+// Whether the sensors' reports are random (some sensor has P_d < 1 or false alarms): the open
+// loop then takes them from the world, one mission per target set, like the closed loop.
+bool RandomReports(const sim::Scenario& scenario);
+
 // A planner of the run is a label: NAME (the registry's planner NAME in the open loop) or
 // NAME:closed (the same planner in the closed loop, one mission per track).
 inline constexpr std::string_view kClosedSuffix = ":closed";

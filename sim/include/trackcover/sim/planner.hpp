@@ -51,6 +51,9 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  // Whether Act reads Observation.beliefs: the world then keeps a particle belief per target
+  // (its cost is particles x targets x sensors per step), otherwise it keeps none.
+  virtual bool UsesBelief() const { return false; }
   // A copy in the current state, which then acts exactly as this planner would: the Monte-Carlo
   // closed loop sets a planner up once per condition and flies a copy per track. nullptr when
   // the planner cannot be copied (the caller then sets up a new one).

@@ -40,15 +40,70 @@ const PlannerSummary* Partner(const std::vector<PlannerSummary>& summaries,
   return nullptr;
 }
 
+// Planner p's figures per target group.
+std::vector<ReportSummary> GroupReports(const sim::Scenario& scenario, const MonteCarloSpec& spec,
+                                        const std::vector<ConditionOutcome>& outcomes,
+                                        std::size_t planner) {
+  std::vector<ReportSummary> groups;
+  if (scenario.targets.size() < 2) return groups;
+  for (std::size_t g = 0; g < scenario.targets.size(); ++g) {
+    std::vector<DetectionRecord> records;
+    for (const ConditionOutcome& c : outcomes) {
+      const DetectionRecord& all = c.planners[planner].detections;
+      DetectionRecord group;  // its targets only; false alarms belong to no target
+      group.flights = all.flights;
+      for (std::size_t i = 0; i < all.first_report.size(); ++i) {
+        const int target = static_cast<int>(i % static_cast<std::size_t>(spec.targets_per_mission));
+        if (scenario.GroupOfTarget(target) != static_cast<int>(g)) continue;
+        group.first_report.push_back(all.first_report[i]);
+        group.kept_steps.push_back(all.kept_steps[i]);
+      }
+      records.push_back(std::move(group));
+    }
+    std::vector<const DetectionRecord*> pointers;
+    for (const DetectionRecord& r : records) pointers.push_back(&r);
+    groups.push_back(SummariseReports(pointers, scenario.NumSteps()));
+  }
+  return groups;
+}
+
+// summary.json's "by_target_group" list.
+std::string GroupReportsJson(const sim::Scenario& scenario,
+                             const std::vector<ReportSummary>& groups) {
+  std::string out = "[";
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    sim::JsonObject o;
+    o.Add("group", static_cast<int>(g));
+    o.Add("count", scenario.targets[g].count);
+    o.Add("detected_by_tf_mean", groups[g].detected_by_tf.mean);
+    o.Add("time_to_first_detection_median", MedianTime(scenario, groups[g]));
+    o.Add("track_keeping_mean", groups[g].track_keeping_mean);
+    out += (g > 0 ? ", " : "") + o.Text(false);
+  }
+  return out + "]";
+}
+
 }  // namespace
 
+void AddGroupReports(const sim::Scenario& scenario, const MonteCarloSpec& spec,
+                     const std::vector<ConditionOutcome>& outcomes,
+                     std::vector<PlannerSummary>& summaries) {
+  for (std::size_t p = 0; p < summaries.size(); ++p) {
+    summaries[p].by_group = GroupReports(scenario, spec, outcomes, p);
+  }
+}
+
 void AddReportKeys(sim::JsonObject& json, const sim::Scenario& scenario,
-                   const ReportSummary& reports) {
+                   const PlannerSummary& summary) {
+  const ReportSummary& reports = summary.reports;
   json.Add("detected_by_tf_mean", reports.detected_by_tf.mean);
   json.Add("detected_by_tf_sd", reports.detected_by_tf.sd);
   json.Add("time_to_first_detection_median", MedianTime(scenario, reports));
   json.Add("track_keeping_mean", reports.track_keeping_mean);
   json.Add("false_detections_mean", reports.false_detections_mean);
+  if (!summary.by_group.empty()) {
+    json.AddRaw("by_target_group", GroupReportsJson(scenario, summary.by_group));
+  }
 }
 
 std::string DetectionsCsv(const sim::Scenario& scenario, const MonteCarloSpec& spec,
@@ -87,6 +142,22 @@ std::string DetectionsMarkdown(const sim::Scenario& scenario,
            Fixed(r.detected_by_tf.mean, 4) + " ± " + Fixed(r.detected_by_tf.sd, 4) + " | " +
            Shown(MedianTime(scenario, r), 2, " s") + " | " + Shown(r.track_keeping_mean, 4) +
            " | " + Fixed(r.false_detections_mean, 3) + " |\n";
+  }
+  // Several target models: each group's figures (the rows above are their count-weighted means).
+  if (!summaries.empty() && !summaries.front().by_group.empty()) {
+    out +=
+        "\nPer target group (`targets:` entry g, its count per mission):\n\n"
+        "| planner | group | count | detected by Tf | median time to first detection | track "
+        "keeping |\n|---|---|---|---|---|---|\n";
+    for (const PlannerSummary& s : summaries) {
+      for (std::size_t g = 0; g < s.by_group.size(); ++g) {
+        const ReportSummary& r = s.by_group[g];
+        out += "| " + s.planner + " | " + std::to_string(g) + " | " +
+               std::to_string(scenario.targets[g].count) + " | " + Fixed(r.detected_by_tf.mean, 4) +
+               " | " + Shown(MedianTime(scenario, r), 2, " s") + " | " +
+               Shown(r.track_keeping_mean, 4) + " |\n";
+      }
+    }
   }
   // Open and closed loop of one planner side by side, where the run has both.
   std::string pairs;

@@ -196,7 +196,7 @@ std::string SummaryJson(const sim::Scenario& scenario, const JournalHeader& head
     o.Add("track_detection_sd", s.track_detection_final.sd);
     o.Add("overcount_mean", s.overcount_average.mean);
     o.Add("loop", ParseLabel(s.planner).closed ? "closed" : "open");
-    AddReportKeys(o, scenario, s.reports);
+    AddReportKeys(o, scenario, s);
     o.Add("overlap_conditions", s.overlap_conditions);
     o.Add("max_separation_violation", s.max_separation_violation);
     o.Add("plan_seconds_mean", s.plan_seconds_mean);

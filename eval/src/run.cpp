@@ -146,6 +146,7 @@ void WriteOutputs(const MonteCarloRequest& request, const JournalHeader& header,
     throw std::runtime_error("the journal does not hold every condition of the run");
   }
   result.summaries = Summarise(header.spec, header.num_steps, outcomes);
+  AddGroupReports(scenario, header.spec, outcomes, result.summaries);
   const std::vector<PlannerSummary>& summaries = result.summaries;
   // Every text is built before any file is written, so a non-finite value writes nothing;
   // summary.json is built once here for that check and again, with the final timing, last.

@@ -74,6 +74,7 @@ py::dict MonteCarlo(const sim::Scenario& base, const std::vector<std::string>& p
     std::sort(outcomes.begin(), outcomes.end(),
               [](const auto& a, const auto& b) { return a.condition < b.condition; });
     summaries = eval::Summarise(header.spec, header.num_steps, outcomes);
+    eval::AddGroupReports(scenario, header.spec, outcomes, summaries);
     timing.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     summary_text = eval::SummaryJson(scenario, header, summaries, outcomes, timing);
   }

@@ -171,7 +171,9 @@ struct PlannerSummary {
   Stat instant_average;        // time average of metric 2
   Stat track_detection_final;  // metric 3 at Tf
   Stat overcount_average;
-  ReportSummary reports;       // the sensors' reports of the targets
+  ReportSummary reports;  // the sensors' reports of the targets
+  // ... per target group of a scenario with several (`targets:` entries; AddGroupReports).
+  std::vector<ReportSummary> by_group;
   int overlap_conditions = 0;  // conditions whose flown FoVs overlapped at some step
   double max_separation_violation = 0.0;
   double plan_seconds_mean = 0.0;

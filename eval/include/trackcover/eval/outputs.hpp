@@ -37,10 +37,17 @@ std::string PerConditionCsv(const MonteCarloSpec& spec,
 // One row per planner and condition: the ReportSummary of that condition's targets.
 std::string DetectionsCsv(const sim::Scenario& scenario, const MonteCarloSpec& spec,
                           const std::vector<ConditionOutcome>& outcomes);
-// summary.json's per-planner keys for `reports`, the names.
+// summary.json's per-planner keys for the summary's reports, the names (and its
+// by_target_group list, when it has one).
 void AddReportKeys(sim::JsonObject& json, const sim::Scenario& scenario,
-                   const ReportSummary& reports);
-// report.md's detection section: every planner, then open and closed loop side by side.
+                   const PlannerSummary& summary);
+// Fills every summary's by_group: its ReportSummary per target group (`targets:` entry) of
+// `scenario`, none for a scenario with one group.
+void AddGroupReports(const sim::Scenario& scenario, const MonteCarloSpec& spec,
+                     const std::vector<ConditionOutcome>& outcomes,
+                     std::vector<PlannerSummary>& summaries);
+// report.md's detection section: every planner, each target group's figures, then open and
+// closed loop side by side.
 std::string DetectionsMarkdown(const sim::Scenario& scenario,
                                const std::vector<PlannerSummary>& summaries);
 // `command` reproduces the run (no --threads/--out: they do not change the results).

@@ -6,6 +6,9 @@ add_library(trackcover_planners
   src/registry.cpp
   src/preflight.cpp
   src/builtin_planners.cpp
+  src/closed_loop/loop_params.cpp
+  src/closed_loop/replan_schedule.cpp
+  src/closed_loop/predictive.cpp
   src/sites/assignment.cpp
   src/sites/site_tracking.cpp
   src/sites/site_planner.cpp
@@ -18,6 +21,7 @@ add_library(trackcover_planners
   src/optimal_control/control_problem.cpp
   src/optimal_control/plan_tracker.cpp
   src/optimal_control/optimal_control_planner.cpp
+  src/optimal_control/predictive_problem.cpp
   src/optimal_control/box_quasi_newton.cpp
   src/optimal_control/vim_optimizer.cpp
   src/optimal_control/vim_planner.cpp

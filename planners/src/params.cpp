@@ -30,13 +30,6 @@ std::optional<bool> ParseBool(const std::string& text) {
   return std::nullopt;
 }
 
-// The shortest text that reads back as `x` ("1e-09", "0.5", "1000000"), for messages.
-std::string Shortest(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
 bool BelowMin(const ParamDecl& decl, double x) {
   return decl.min && (decl.min->exclusive ? !(x > decl.min->value) : x < decl.min->value);
 }
@@ -51,8 +44,8 @@ std::string Describe(const ParamDecl& decl) {
     text += ": one of";
     for (const std::string& c : decl.choices) text += " " + c;
   }
-  if (decl.min) text += (decl.min->exclusive ? ", > " : ", >= ") + Shortest(decl.min->value);
-  if (decl.max) text += (decl.max->exclusive ? ", < " : ", <= ") + Shortest(decl.max->value);
+  if (decl.min) text += (decl.min->exclusive ? ", > " : ", >= ") + ShortestText(decl.min->value);
+  if (decl.max) text += (decl.max->exclusive ? ", < " : ", <= ") + ShortestText(decl.max->value);
   return text + ", default " + decl.default_value + ")";
 }
 
@@ -86,6 +79,12 @@ std::string Check(const ParamDecl& decl, const std::string& value) {
 }
 
 }  // namespace
+
+std::string ShortestText(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
 
 std::string ToString(ParamType type) {
   switch (type) {

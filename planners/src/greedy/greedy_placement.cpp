@@ -10,11 +10,6 @@
 namespace trackcover::planners {
 namespace {
 
-// Coarse columns sample P_d every this many seconds (rounded to whole steps): at a fixed site the
-// P_d time profile is about (sigma + r) / target speed wide, over 0.5 s for Table I past the
-// first seconds, so the sampled sum is close to the per-step sum. Accepted sites are valued
-// per step exactly.
-constexpr double kBlockSeconds = 0.5;
 // Arrival means within this fraction of the smallest FoV radius of the site.
 constexpr double kArrivalTolerance = 0.2;
 constexpr int kMaxRefineEvaluations = 400;
@@ -36,7 +31,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
       region_(scenario.region),
       time_step_(scenario.time_step),
       steps_(world_steps.NumTimes()) {
-  stride_ = std::max(1, static_cast<int>(std::lround(kBlockSeconds / time_step_)));
+  stride_ = std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds / time_step_)));
   const double h = options.grid_spacing;
   for (double y = region_.y_min + 0.5 * h; y < region_.y_max; y += h) {
     for (double x = region_.x_min + 0.5 * h; x < region_.x_max; x += h) {
@@ -50,7 +45,39 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
     }
     min_fov = std::min(min_fov, sensor.fov_radius);
   }
+  ValueColumns();
 
+  auto tables = std::make_shared<std::vector<ArrivalTable>>();
+  if (options.value == GreedyValue::kArrival) {
+    const Eigen::Vector2d extent(region_.Width(), region_.Height());
+    const double spacing = extent.maxCoeff() / kArrivalIntervals;
+    for (const sim::SensorSpec& sensor : scenario.sensors) {
+      const bool known = std::any_of(dynamics_.begin(), dynamics_.end(), [&](const auto& d) {
+        return SameDynamics(d, sensor.dynamics);
+      });
+      if (known) continue;
+      dynamics_.push_back(sensor.dynamics);
+      tables->emplace_back(sim::Discretize(sensor.dynamics, time_step_), options.control_weight,
+                           extent, spacing, kArrivalTolerance * min_fov, steps_);
+    }
+  }
+  tables_ = std::move(tables);
+}
+
+GreedyPrecomputation GreedyPrecomputation::Revalued(const sim::FastCoverage& coverage,
+                                                    int steps_per_time) const {
+  GreedyPrecomputation revalued = *this;
+  revalued.coverage_ = coverage;
+  revalued.steps_ = coverage.NumTimes();
+  revalued.steps_per_time_ = steps_per_time;
+  revalued.stride_ = std::max(
+      1, static_cast<int>(std::lround(kGreedyBlockSeconds / (time_step_ * steps_per_time))));
+  revalued.options_.threads = 1;  // a re-plan runs inside its mission's thread
+  revalued.ValueColumns();
+  return revalued;
+}
+
+void GreedyPrecomputation::ValueColumns() {
   // Columns: one independent task per candidate, so any thread count gives the same numbers.
   const int blocks = (steps_ + stride_ - 1) / stride_;
   columns_.assign(radii_.size(), std::vector<Column>(candidates_.size()));
@@ -62,7 +89,8 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
         for (int b = 0; b < blocks; ++b) {
           const int begin = b * stride_;  // 0-based coverage index of the block's first step
           const int length = std::min(stride_, steps_ - begin);
-          sample[b] = length * coverage_.Pd(begin + length / 2, candidates_[c], radii_[ri]);
+          sample[b] = length * steps_per_time_ *
+                      coverage_.Pd(begin + length / 2, candidates_[c], radii_[ri]);
           if (sample[b] > 0.0 && first == blocks) first = b;
         }
         Column& column = columns_[ri][c];
@@ -74,7 +102,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
       }
     }
   };
-  const int workers = std::max(1, options.threads);
+  const int workers = std::max(1, options_.threads);
   if (workers == 1) {
     fill(0, 1);
   } else {
@@ -82,6 +110,8 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
     for (int w = 0; w < workers; ++w) pool.emplace_back(fill, w, workers);
     for (std::thread& t : pool) t.join();
   }
+  column_totals_.clear();
+  by_total_.clear();
   for (const std::vector<Column>& columns : columns_) {
     std::vector<double>& totals = column_totals_.emplace_back();
     for (const Column& column : columns) totals.push_back(column.tail.front());
@@ -90,20 +120,10 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return totals[a] > totals[b]; });
   }
+}
 
-  if (options.value == GreedyValue::kArrival) {
-    const Eigen::Vector2d extent(region_.Width(), region_.Height());
-    const double spacing = extent.maxCoeff() / kArrivalIntervals;
-    for (const sim::SensorSpec& sensor : scenario.sensors) {
-      const bool known = std::any_of(dynamics_.begin(), dynamics_.end(), [&](const auto& d) {
-        return SameDynamics(d, sensor.dynamics);
-      });
-      if (known) continue;
-      dynamics_.push_back(sensor.dynamics);
-      tables_.emplace_back(sim::Discretize(sensor.dynamics, time_step_), options.control_weight,
-                           extent, spacing, kArrivalTolerance * min_fov, steps_);
-    }
-  }
+int GreedyPrecomputation::TimeIndex(int first_step) const {
+  return (std::max(first_step, 1) + steps_per_time_ - 1) / steps_per_time_ - 1;
 }
 
 GreedyPrecomputation::Kind GreedyPrecomputation::KindOf(const sim::SensorSpec& sensor) const {
@@ -130,7 +150,7 @@ double GreedyPrecomputation::ColumnValue(int radius_index, int candidate, int fi
   const Column& column = columns_[radius_index][candidate];
   const int f = column.first_block;
   const int blocks = static_cast<int>(column.tail.size()) - 1 + f;
-  const int index = std::max(first_step, 1) - 1;
+  const int index = TimeIndex(first_step);
   const int b = index / stride_;
   if (b < f) return column.tail.front();
   if (b >= blocks) return 0.0;
@@ -143,17 +163,17 @@ double GreedyPrecomputation::ColumnValue(int radius_index, int candidate, int fi
 double GreedyPrecomputation::ExactValue(int radius_index, const Eigen::Vector2d& site,
                                         int first_step) const {
   double sum = 0.0;
-  for (int k = std::max(first_step, 1) - 1; k < steps_; ++k) {
+  for (int k = TimeIndex(first_step); k < steps_; ++k) {
     sum += coverage_.Pd(k, site, radii_[radius_index]);
   }
-  return sum;
+  return sum * steps_per_time_;
 }
 
 int GreedyPrecomputation::FirstStep(const Kind& kind, const Eigen::Vector2d& start,
                                     const Eigen::Vector2d& site) const {
   if (kind.table < 0) return 1;  // kHorizon: the whole of (T0, Tf]
   // P_d counts from the first world step at or after arrival.
-  const double steps = tables_[kind.table].Steps(site - start);
+  const double steps = (*tables_)[kind.table].Steps(site - start);
   return std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
 }
 
@@ -259,7 +279,7 @@ GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
     placed_radii.push_back(r);
     free[best_vehicle] = 0;
     total += value;
-    placement.objective.push_back(total / steps_);
+    placement.objective.push_back(total / (steps_ * steps_per_time_));
     for (std::size_t c = 0; c < candidates_.size(); ++c) {
       const double d = (candidates_[c] - site).norm();
       clearance[c] = std::min(clearance[c], d - r);

@@ -10,6 +10,7 @@
 // time-integrated P_d column whatever the others are; the separation constraint is what makes
 // that sum a probability (disjoint disks, READING-NOTES item 4), and it is enforced.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "greedy/arrival_table.hpp"
@@ -39,12 +40,24 @@ struct GreedyPlacement {
   std::vector<double> objective;       // J of the sites so far, after each placement
 };
 
+// Coarse columns sample P_d every this many seconds (rounded to whole steps): at a fixed site the
+// P_d time profile is about (sigma + r) / target speed wide, over 0.5 s for Table I past the
+// first seconds, so the sampled sum is close to the per-step sum. Accepted sites are valued
+// per step exactly (per coverage time, on a re-plan's predictive sampled at this spacing).
+inline constexpr double kGreedyBlockSeconds = 0.5;
+
 // Everything of the scenario the placement reuses across initial conditions: the candidates'
 // time-integrated P_d (sampled every `stride` world steps) and the arrival-time tables.
 class GreedyPrecomputation {
  public:
   GreedyPrecomputation(const sim::FastCoverage& world_steps, const sim::Scenario& scenario,
                        const GreedyOptions& options);
+
+  // The same candidates and arrival tables with the columns valued on `coverage` instead, whose
+  // time j stands for the steps_per_time world steps that end (j + 1) steps_per_time steps
+  // after the placement starts: a closed-loop re-plan's predictive over the remaining horizon,
+  // placed from where the vehicles are then (arrival counted from there, as from rest).
+  GreedyPrecomputation Revalued(const sim::FastCoverage& coverage, int steps_per_time) const;
 
   // Sites for `scenario`'s sensors from `starts`: the scenario may differ from the one given
   // to the constructor only in its seed and in which of the precomputed sensor kinds (FoV
@@ -62,18 +75,23 @@ class GreedyPrecomputation {
     int radius = 0;
     int table = -1;
   };
+  // columns_, column_totals_ and by_total_ from coverage_, stride_ and steps_per_time_.
+  void ValueColumns();
+  // The first coverage index a value counts from world step first_step (1-based) on.
+  int TimeIndex(int first_step) const;
   Kind KindOf(const sim::SensorSpec& sensor) const;
   double ColumnValue(int radius_index, int candidate, int first_step) const;
   double ExactValue(int radius_index, const Eigen::Vector2d& site, int first_step) const;
   // First world step (1-based) whose P_d counts for a sensor of `kind` driving from `start`.
   int FirstStep(const Kind& kind, const Eigen::Vector2d& start, const Eigen::Vector2d& site) const;
 
-  const sim::FastCoverage& coverage_;
+  sim::FastCoverage coverage_;  // shares the context's (or the predictive's) marginals
   GreedyOptions options_;
   sim::Region region_;
   double time_step_ = 0.1;
-  int steps_ = 0;   // K
-  int stride_ = 1;  // world steps per column block
+  int steps_ = 0;           // coverage times: K in open loop
+  int steps_per_time_ = 1;  // world steps each coverage time stands for
+  int stride_ = 1;          // coverage times per column block
   std::vector<Eigen::Vector2d> candidates_;
   std::vector<double> radii_;                 // distinct FoV radii
   std::vector<std::vector<Column>> columns_;  // [radius][candidate]
@@ -83,7 +101,7 @@ class GreedyPrecomputation {
   std::vector<std::vector<double>> column_totals_;
   std::vector<std::vector<int>> by_total_;
   std::vector<sim::VehicleDynamics> dynamics_;  // distinct dynamics (kArrival only)
-  std::vector<ArrivalTable> tables_;            // one per dynamics_
+  std::shared_ptr<const std::vector<ArrivalTable>> tables_;  // one per dynamics_
 };
 
 }  // namespace trackcover::planners

@@ -1,15 +1,18 @@
 #include "greedy/greedy_planner.hpp"
 
+#include <cmath>
 #include <sstream>
 
+#include "closed_loop/predictive.hpp"
 #include "sites/assignment.hpp"
 #include "sites/site_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
 
 namespace trackcover::planners {
 
-GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options)
-    : context_(context), options_(options) {
+GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options,
+                             LoopSettings loop)
+    : context_(context), options_(options), loop_(loop) {
   // The per-scenario tables are shared precomputation: built when the planner is made, so a
   // Setup's time is its own placement only. The key names every option the tables depend on,
   // exactly (threads only sets how they are built).
@@ -25,10 +28,24 @@ GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions optio
 
 void GreedyPlanner::Setup(const sim::Scenario& scenario,
                           std::span<const Eigen::VectorXd> initial_states) {
-  const int n = scenario.NumSensors();
+  scenario_ = scenario;
+  report_ = {};
+  Deploy(*precomputation_, 0, initial_states);
+  report_.iterations = scenario.NumSensors();  // one placement per site
+  report_.objective_history = placement_.objective;
+  if (!loop_.closed) return;
+  predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid());
+  schedule_ =
+      ReplanSchedule(loop_.PeriodSteps(scenario), loop_.SpacingSteps(scenario), 1, true);
+}
+
+void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
+                           std::span<const Eigen::VectorXd> states) {
+  const sim::Scenario& scenario = scenario_;
+  const int n = static_cast<int>(states.size());
   std::vector<Eigen::Vector2d> starts;
-  for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
-  placement_ = precomputation_->Place(scenario, starts);
+  for (const Eigen::VectorXd& s : states) starts.push_back(s.head<2>());
+  placement_ = precomputation.Place(scenario, starts);
 
   // kArrival keeps the vehicle each site was chosen for (its value assumed that vehicle's
   // arrival); kHorizon sites belong to nobody and go by minimum total travel, as grid/random.
@@ -41,15 +58,17 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
   }
 
   trackers_.clear();
-  planned_.assign(n, {});
+  planned_.resize(n);
   for (int i = 0; i < n; ++i) {
     const sim::DiscreteDynamics dynamics =
         sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
     SiteTracker tracker(dynamics, options_.control_weight);
     tracker.SetSite(assigned_sites_[i]);
-    Eigen::VectorXd s = initial_states[i];
+    // The path flown so far stays; the rest is the contact-free rollout to the new site.
+    planned_[i].resize(step);
+    Eigen::VectorXd s = states[i];
     planned_[i].push_back(s.head<2>());
-    for (int k = 0; k < scenario.NumSteps(); ++k) {
+    for (int k = step; k < scenario.NumSteps(); ++k) {
       s = dynamics.ad * s + dynamics.bd * tracker.Control(s);
       planned_[i].push_back(s.head<2>());
     }
@@ -58,13 +77,23 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
 
   std::vector<double> radii;
   for (const sim::SensorSpec& sensor : scenario.sensors) radii.push_back(sensor.fov_radius);
-  report_ = {};
-  report_.iterations = n;  // one placement per site
-  report_.objective_history = placement_.objective;
   report_.max_constraint_violation = MaxSeparationViolation(assigned_sites_, radii);
 }
 
+void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
+  // The predictive at the middle of every column block of the remaining horizon, each standing
+  // for its block's world steps.
+  const int k = observation.step;
+  const int block = std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds /
+                                                             scenario_.time_step)));
+  const int times = (scenario_.NumSteps() - k + block - 1) / block;
+  const sim::FastCoverage predictive = ObservedPredictive(
+      observation, predictive_grid_, StepTimes(scenario_, k, block, times), scenario_.seed);
+  Deploy(precomputation_->Revalued(predictive, block), k, observation.vehicle_states);
+}
+
 void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {
+  if (loop_.closed && schedule_.Due(observation)) ReplanOnBelief(observation);
   for (std::size_t i = 0; i < trackers_.size(); ++i) {
     controls[i] = trackers_[i].Control(observation.vehicle_states[i]);
   }
@@ -125,8 +154,9 @@ PlannerEntry GreedyPlannerEntry() {
     options.refine_tolerance = values.Double("refine_tolerance");
     options.control_weight = values.Double("control_weight");
     options.threads = context.threads() > 0 ? context.threads() : 1;
-    return std::make_unique<GreedyPlanner>(context, options);
+    return std::make_unique<GreedyPlanner>(context, options, ReadLoopSettings(values));
   };
+  DeclareClosedLoop(entry);
   return entry;
 }
 

@@ -1,13 +1,17 @@
 #pragma once
 // `greedy` (paper ref. [24], Howard, Mataric & Sukhatme 2002): n fixed sites placed one at a
 // time by greedy_placement.hpp, then reached from the initial positions under the dynamics by
-// the same saturated LQR as grid and random (site_tracking.hpp).
+// the same saturated LQR as grid and random (site_tracking.hpp). With loop=closed the sites are
+// placed again, from where the vehicles are, on the belief's predictive over the remaining
+// horizon at every re-plan (closed_loop/, docs/closed-loop.md).
 #include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "closed_loop/loop_params.hpp"
+#include "closed_loop/replan_schedule.hpp"
 #include "greedy/greedy_placement.hpp"
 #include "sites/site_tracking.hpp"
 #include "trackcover/planners/planner_entry.hpp"
@@ -20,20 +24,32 @@ class GreedyPlanner : public sim::Planner {
   // The candidates' coverage is precomputed once per context (which outlives the planner) and
   // shared by every greedy planner of it, e.g. other initial conditions and vim's initial guess;
   // each Setup only places.
-  GreedyPlanner(const PlanningContext& context, GreedyOptions options);
+  GreedyPlanner(const PlanningContext& context, GreedyOptions options, LoopSettings loop = {});
   std::string Name() const override { return "greedy"; }
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
   sim::PlanReport Report() const override { return report_; }
+  bool UsesBelief() const override { return loop_.closed; }
 
   const GreedyPlacement& Placement() const { return placement_; }
   const std::vector<Eigen::Vector2d>& AssignedSites() const { return assigned_sites_; }
 
  private:
+  // Places the sites from `states` at world step `step` with `precomputation`, assigns them and
+  // rolls the planned paths out from there.
+  void Deploy(const GreedyPrecomputation& precomputation, int step,
+              std::span<const Eigen::VectorXd> states);
+  // A closed-loop re-plan: the sites placed again on the belief's predictive.
+  void ReplanOnBelief(const sim::Observation& observation);
+
   const PlanningContext& context_;
   GreedyOptions options_;
+  LoopSettings loop_;
+  ReplanSchedule schedule_;
+  sim::Scenario scenario_;             // Setup's
+  sim::GridGeometry predictive_grid_;  // closed loop
   std::shared_ptr<const GreedyPrecomputation> precomputation_;
   GreedyPlacement placement_;
   std::vector<SiteTracker> trackers_;

@@ -9,20 +9,39 @@
 
 namespace trackcover::planners {
 
-ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
-                               std::span<const Eigen::VectorXd> initial_states, int grid_steps,
+ControlPlan BlockMeans(const ControlPlan& u, int factor) {
+  const int steps = static_cast<int>(u.size());
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  ControlPlan means((steps + factor - 1) / factor, std::vector<Eigen::Vector2d>(n));
+  for (int c = 0; c < static_cast<int>(means.size()); ++c) {
+    const int end = std::min(steps, (c + 1) * factor);
+    const int count = end - c * factor;
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (int k = c * factor; k < end; ++k) sum += u[k][i] / count;
+      means[c][i] = sum;
+    }
+  }
+  return means;
+}
+
+ControlPlan Repeated(const ControlPlan& coarse, int factor, int steps) {
+  ControlPlan held(steps);
+  for (int k = 0; k < steps; ++k) held[k] = coarse[k / factor];
+  return held;
+}
+
+ControlProblem::ControlProblem(const sim::Scenario& scenario,
+                               std::span<const Eigen::VectorXd> initial_states, double step_seconds,
                                int first_step, int steps, double alpha, int separation_substeps)
     : n_(scenario.NumSensors()),
       steps_(steps),
       substeps_(separation_substeps),
       first_step_(first_step),
-      dt_((scenario.tf - scenario.t0) / grid_steps),
+      dt_(step_seconds),
       alpha_(alpha),
       max_radius_(0.0),
       initial_(initial_states.begin(), initial_states.end()) {
-  if (grid_steps < 1 || first_step < 0 || first_step + steps > grid_steps) {
-    throw std::invalid_argument("ControlProblem: steps beyond the coverage time grid");
-  }
   if (separation_substeps < 1) {
     throw std::invalid_argument("ControlProblem: separation_substeps must be at least 1");
   }
@@ -33,10 +52,45 @@ ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenar
   }
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     radii_.push_back(sensor.fov_radius);
-    fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
     max_radius_ = std::max(max_radius_, sensor.fov_radius);
     dynamics_.push_back(sensor.dynamics);
   }
+}
+
+ControlProblem::ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
+                               std::span<const Eigen::VectorXd> initial_states, int grid_steps,
+                               int first_step, int steps, double alpha, int separation_substeps)
+    : ControlProblem(scenario, initial_states, (scenario.tf - scenario.t0) / grid_steps,
+                     first_step, steps, alpha, separation_substeps) {
+  if (grid_steps < 1 || first_step < 0 || first_step + steps > grid_steps) {
+    throw std::invalid_argument("ControlProblem: steps beyond the coverage time grid");
+  }
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    fields_.push_back(&context.CoverageField(grid_steps, sensor.fov_radius));
+  }
+  Discretise();
+  BuildRamps();
+}
+
+ControlProblem::ControlProblem(const sim::Scenario& scenario,
+                               std::span<const Eigen::VectorXd> initial_states,
+                               std::vector<std::shared_ptr<const sim::CoverageField>> fields,
+                               double step_seconds, int steps, double alpha,
+                               int separation_substeps)
+    : ControlProblem(scenario, initial_states, step_seconds, 0, steps, alpha,
+                     separation_substeps) {
+  if (steps < 1 || !(step_seconds > 0.0) || static_cast<int>(fields.size()) != n_) {
+    throw std::invalid_argument(
+        "ControlProblem: one field per sensor and at least one interval of positive length");
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!fields[i] || fields[i]->Radius() != radii_[i] || fields[i]->NumTimes() < steps) {
+      throw std::invalid_argument(
+          "ControlProblem: a field of another radius, or with fewer times than intervals");
+    }
+    fields_.push_back(fields[i].get());
+  }
+  owned_fields_ = std::move(fields);
   Discretise();
   BuildRamps();
 }

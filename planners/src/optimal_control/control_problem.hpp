@@ -14,6 +14,7 @@
 // at half the rate the vehicles surely reach, so the constraint is always one a control meets.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -26,6 +27,12 @@
 namespace trackcover::planners {
 
 using ControlPlan = std::vector<std::vector<Eigen::Vector2d>>;  // [k][i], k = 0..K-1
+
+// The plan with each control held `factor` intervals: the means of u's blocks of `factor`
+// (the last block may be shorter: the mean of what it holds), and back, each control repeated
+// `factor` times, the first `steps` intervals kept.
+ControlPlan BlockMeans(const ControlPlan& u, int factor);
+ControlPlan Repeated(const ControlPlan& coarse, int factor, int steps);
 
 // The augmented Lagrangian of the separation constraints, written in distance,
 //   h_il = r_i + r_l + margin - ||s_i - s_l|| <= 0 (m),
@@ -55,6 +62,14 @@ class ControlProblem {
   // sensor radius of `scenario`): index first_step + k - 1 is t_k of this problem.
   ControlProblem(const PlanningContext& context, const sim::Scenario& scenario,
                  std::span<const Eigen::VectorXd> initial_states, int grid_steps, int first_step,
+                 int steps, double alpha, int separation_substeps = 1);
+  // P_d from `fields` instead, one per sensor in sensor order (sensors of one radius share
+  // one), whose time index k is t_{k+1} of this problem: `steps` intervals of `step_seconds`
+  // from the initial states. A closed-loop re-plan's predictive, built by the caller; the
+  // problem and its copies keep the fields alive. Throws std::invalid_argument when a field's
+  // radius is not its sensor's or it has fewer than `steps` times.
+  ControlProblem(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
+                 std::vector<std::shared_ptr<const sim::CoverageField>> fields, double step_seconds,
                  int steps, double alpha, int separation_substeps = 1);
 
   int NumVehicles() const { return n_; }
@@ -114,6 +129,10 @@ class ControlProblem {
   }
 
  private:
+  // What both public constructors share: everything but the fields.
+  ControlProblem(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
+                 double step_seconds, int first_step, int steps, double alpha,
+                 int separation_substeps);
   // Scratch of the x-sweep: the sensors in x order, carried from one separation time to the
   // next, their coordinates in that order, and a list of partners.
   struct Sweep {
@@ -151,7 +170,8 @@ class ControlProblem {
   // Required distance per row while a pair that starts too close parts; key i * n + l.
   std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
   int ramp_rows_ = 0;  // the longest ramp: every pair keeps r_i + r_l from this row on
-  std::vector<const sim::CoverageField*> fields_;  // per sensor, owned by the context
+  std::vector<const sim::CoverageField*> fields_;  // per sensor, owned by the context or by:
+  std::vector<std::shared_ptr<const sim::CoverageField>> owned_fields_;
   // Evaluate's buffers, kept between calls: they exceed glibc's mmap threshold, so fresh ones
   // cost a map, page faults and zeroing every call. So one problem serves one thread at a time.
   mutable std::vector<Eigen::Vector2d> scratch_positions_;

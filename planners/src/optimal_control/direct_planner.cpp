@@ -57,11 +57,12 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
        {},
        "time budget over all constraint-generation rounds (Ipopt's max_cpu_time: the rest of it)"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
+    OptimalControlPlanner::CheckParams(scenario, values);
     CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
   };
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
-    OptimalControlPlanner::PlanSteps(context.scenario(), values);
+    OptimalControlPlanner::CheckParams(context.scenario(), values);
     DirectSettings settings;
     settings.max_iterations = values.Int("max_iterations");
     settings.tolerance = values.Double("tolerance");

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "closed_loop/predictive.hpp"
+#include "optimal_control/predictive_problem.hpp"
 #include "trackcover/sim/world.hpp"
 
 namespace trackcover::planners {
 
-std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners) {
+std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners,
+                                            bool closed_loop) {
   std::vector<std::string> init_choices;
   for (const PlannerEntry& entry : init_planners) init_choices.push_back(entry.name);
   init_choices.push_back("zero");
@@ -37,13 +40,7 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
        1e6,
        {},
        "LQR control weight of the feedback that tracks the plan when contacts push a vehicle"},
-      {"replan_period",
-       ParamType::kDouble,
-       "0",
-       0.0,
-       1e9,
-       {},
-       "receding horizon: re-plan from the observed states every this many seconds (0: never)"},
+      ReplanPeriodParam(closed_loop),
   };
 }
 
@@ -63,6 +60,11 @@ int OptimalControlPlanner::PlanSteps(const sim::Scenario& scenario, const ParamV
   return steps;
 }
 
+void OptimalControlPlanner::CheckParams(const sim::Scenario& scenario, const ParamValues& values) {
+  PlanSteps(scenario, values);
+  CheckLoopSettings(scenario, values, /*open_loop_replans=*/true);
+}
+
 PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const ParamValues& values) {
   // Setup's tables (the planner grid's marginals and P_d fields, the world's marginals); the
   // `init` baselines (greedy, potential) need only the world's marginals.
@@ -72,7 +74,8 @@ PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const Par
 
 OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningContext& context,
                                              const ParamValues& values, PlanOptimiser optimiser,
-                                             InitialGuessPlanners init_planners)
+                                             InitialGuessPlanners init_planners,
+                                             BeliefReplan belief_replan)
     : name_(std::move(name)),
       context_(context),
       optimiser_(std::move(optimiser)),
@@ -80,15 +83,16 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
       alpha_(values.Double("alpha")),
       init_(values.Choice("init")),
       feedback_weight_(values.Double("feedback_weight")),
-      replan_period_(values.Double("replan_period")) {
-  plan_steps_ = PlanSteps(context.scenario(), values);
-  hold_ = context.scenario().NumSteps() / plan_steps_;
-  if (replan_period_ > 0.0) {
-    // Re-plan only on the planner grid, so the remaining horizon reuses its time marginals.
-    const int world =
-        std::max(1, static_cast<int>(std::lround(replan_period_ / context.scenario().time_step)));
-    replan_every_ = ((world + hold_ - 1) / hold_) * hold_;
-  }
+      loop_(ReadLoopSettings(values)),
+      belief_replan_(std::move(belief_replan)) {
+  const sim::Scenario& scenario = context.scenario();
+  plan_steps_ = PlanSteps(scenario, values);
+  hold_ = scenario.NumSteps() / plan_steps_;
+  // Re-plan only on the planner grid, so the remaining horizon keeps its intervals (and, in
+  // open loop, reuses the prior's time marginals).
+  const int world = loop_.PeriodSteps(scenario);
+  const int every = ((world + hold_ - 1) / hold_) * hold_;  // 0: never
+  schedule_ = ReplanSchedule(every, loop_.SpacingSteps(scenario), hold_, loop_.closed);
 }
 
 std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
@@ -145,15 +149,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
-  report_.iterations += result.iterations;
-  report_.converged = result.converged;
-  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
-    to.insert(to.end(), from.begin(), from.end());
-  };
-  append(report_.objective_history, result.objective_history);
-  append(report_.coverage_history, result.coverage_history);
-  append(report_.violation_history, result.violation_history);
-  append(report_.control_change_history, result.control_change_history);
+  Account(result);
   const int from_step = first_plan_step * hold_;
   const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
   const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
@@ -165,6 +161,18 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
   report_.max_constraint_violation = problem.MaxViolation(flown);
   return flown;
+}
+
+void OptimalControlPlanner::Account(const OptimisedPlan& result) {
+  report_.iterations += result.iterations;
+  report_.converged = result.converged;
+  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  append(report_.objective_history, result.objective_history);
+  append(report_.coverage_history, result.coverage_history);
+  append(report_.violation_history, result.violation_history);
+  append(report_.control_change_history, result.control_change_history);
 }
 
 void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
@@ -188,6 +196,10 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   if (!baseline_world_controls_.empty() &&
       WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+    plan_ = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
+  }
+  if (loop_.closed) {
+    predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid(), belief_replan_.cell);
   }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
@@ -196,17 +208,46 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
 void OptimalControlPlanner::Act(const sim::Observation& observation,
                                 std::span<Eigen::Vector2d> controls) {
   const int k = observation.step;
-  if (replan_every_ > 0 && k > 0 && k % replan_every_ == 0) {
-    const int first = k / hold_;
-    ControlPlan tail(plan_.begin() + first, plan_.end());
-    const ControlPlan replanned =
-        Plan(scenario_, observation.vehicle_states, first, std::move(tail));
-    std::copy(replanned.begin(), replanned.end(), plan_.begin() + first);
-    tracker_.Replace(k, observation.vehicle_states, replanned);
+  if (schedule_.Due(observation)) {
+    if (loop_.closed) {
+      ReplanOnBelief(observation);
+    } else {
+      ReplanOnPrior(observation);
+    }
   }
   for (std::size_t i = 0; i < controls.size(); ++i) {
     controls[i] = tracker_.Control(k, static_cast<int>(i), observation.vehicle_states[i]);
   }
+}
+
+void OptimalControlPlanner::ReplanOnPrior(const sim::Observation& observation) {
+  const int first = observation.step / hold_;
+  ControlPlan tail(plan_.begin() + first, plan_.end());
+  Fly(observation, Plan(scenario_, observation.vehicle_states, first, std::move(tail)));
+}
+
+void OptimalControlPlanner::ReplanOnBelief(const sim::Observation& observation) {
+  const int first = observation.step / hold_;
+  const int remaining = plan_steps_ - first;
+  const int hold = belief_replan_.hold;
+  const ControlProblem problem = PredictiveProblem(scenario_, observation, predictive_grid_,
+                                                   plan_steps_, first, hold, alpha_);
+  ControlPlan start = BlockMeans(ControlPlan(plan_.begin() + first, plan_.end()), hold);
+  OptimisedPlan result = belief_replan_.optimiser(problem, start);
+  Account(result);
+  // Never fly a plan the predictive rates below the one it started from.
+  const SeparationMultipliers none;
+  const bool keep_start =
+      problem.Evaluate(result.controls, none).coverage < problem.Evaluate(start, none).coverage;
+  const ControlPlan& flown = keep_start ? start : result.controls;
+  report_.max_constraint_violation = problem.MaxViolation(flown);
+  Fly(observation, Repeated(flown, hold, remaining));
+}
+
+void OptimalControlPlanner::Fly(const sim::Observation& observation, ControlPlan tail) {
+  const int k = observation.step;
+  std::copy(tail.begin(), tail.end(), plan_.begin() + k / hold_);
+  tracker_.Replace(k, observation.vehicle_states, tail, hold_);
 }
 
 std::vector<Eigen::Vector2d> OptimalControlPlanner::PlannedPath(int vehicle) const {

@@ -1,11 +1,14 @@
 #pragma once
-// What the open-loop optimal-control planners (vim, direct) share: the planner time grid, the
-// initial guess from a baseline's flown controls, the acceptance check against the start, and
-// flying the plan in the closed loop through PlanTracker (with optional re-planning).
+// What the optimal-control planners (vim, direct) share: the planner time grid, the initial
+// guess from a baseline's flown controls, the acceptance check against the start, and flying the
+// plan in the closed loop through PlanTracker, with optional re-planning: from the prior (the
+// open loop's receding horizon) or, with loop=closed (vim), from the belief's predictive.
 #include <functional>
 #include <memory>
 #include <string>
 
+#include "closed_loop/loop_params.hpp"
+#include "closed_loop/replan_schedule.hpp"
 #include "optimal_control/control_problem.hpp"
 #include "optimal_control/plan_tracker.hpp"
 #include "trackcover/planners/context.hpp"
@@ -32,20 +35,33 @@ using InitialGuessPlanners = std::shared_ptr<const std::vector<PlannerEntry>>;
 // Solves the problem from an initial guess.
 using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
 
+// How a planner with loop=closed re-plans on the belief (docs/closed-loop.md).
+struct BeliefReplan {
+  double cell = 0.0;        // m, the predictive's grid (PredictiveGrid: 0 chooses)
+  int hold = 1;             // planner intervals per control of a re-plan
+  PlanOptimiser optimiser;  // the re-plans' optimiser
+};
+
 class OptimalControlPlanner : public sim::Planner {
  public:
-  // Reads the shared parameters declared by OptimalControlParams().
+  // Reads the shared parameters declared by OptimalControlParams(), and the loop's
+  // (loop_params.hpp) where declared; belief_replan serves loop=closed.
   OptimalControlPlanner(std::string name, const PlanningContext& context, const ParamValues& values,
-                        PlanOptimiser optimiser, InitialGuessPlanners init_planners);
+                        PlanOptimiser optimiser, InitialGuessPlanners init_planners,
+                        BeliefReplan belief_replan = {});
   // The planner-grid K for these parameters; throws ScenarioError for an unusable choice.
   // Factories call it before constructing, so a bad parameter fails early.
   static int PlanSteps(const sim::Scenario& scenario, const ParamValues& values);
+  // Every refusal of the shared parameters (PlanSteps and the loop's, loop_params.hpp), for the
+  // entries' check and factory.
+  static void CheckParams(const sim::Scenario& scenario, const ParamValues& values);
   std::string Name() const override { return name_; }
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const override;
   sim::PlanReport Report() const override { return report_; }
+  bool UsesBelief() const override { return loop_.closed; }
 
  private:
   // The `init` baseline (nullptr for zero), made before Setup's clock starts: making it builds
@@ -60,6 +76,14 @@ class OptimalControlPlanner : public sim::Planner {
   // The better of `initial` and the optimiser's plan by WorldObjective; its J in *planned_j.
   ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                    int first_plan_step, ControlPlan initial, double* planned_j = nullptr);
+  // The optimiser's account of one run, added to the report.
+  void Account(const OptimisedPlan& result);
+  // Re-plans the remaining horizon from the observed states: from the prior (open loop) or
+  // from the belief's predictive (closed loop), warm-started from the current plan's tail.
+  void ReplanOnPrior(const sim::Observation& observation);
+  void ReplanOnBelief(const sim::Observation& observation);
+  // Flies `tail` (planner grid) from the observation's step on.
+  void Fly(const sim::Observation& observation, ControlPlan tail);
 
   std::string name_;
   const PlanningContext& context_;
@@ -70,8 +94,10 @@ class OptimalControlPlanner : public sim::Planner {
   double alpha_ = 0.0;
   std::string init_;
   double feedback_weight_ = 1e-3;
-  double replan_period_ = 0.0;
-  int replan_every_ = 0;  // world steps; 0 = never
+  LoopSettings loop_;
+  BeliefReplan belief_replan_;
+  ReplanSchedule schedule_;
+  sim::GridGeometry predictive_grid_;  // closed loop
   sim::Scenario scenario_;
   ControlPlan plan_;                     // the whole horizon, planner grid
   ControlPlan baseline_world_controls_;  // the initial guess's baseline, world steps
@@ -80,8 +106,10 @@ class OptimalControlPlanner : public sim::Planner {
 };
 
 // steps, alpha, init (the names of `init_planners`, in order, then zero), feedback_weight,
-// replan_period.
-std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners);
+// replan_period (its open-loop meaning).
+// closed_loop: the planner also declares `loop` (replan_period's doc says what 0 means then).
+std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners,
+                                            bool closed_loop = false);
 
 // What vim and direct precompute: marginals at the planner grid and the world's steps, and the
 // planner grid's P_d fields.

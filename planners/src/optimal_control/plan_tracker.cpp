@@ -14,27 +14,29 @@ PlanTracker::PlanTracker(const sim::Scenario& scenario,
   if (plan_steps <= 0 || world_steps_ % plan_steps != 0) {
     throw std::invalid_argument("plan steps must divide the world's steps");
   }
-  hold_ = world_steps_ / plan_steps;
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     discrete_.push_back(sim::Discretize(sensor.dynamics, scenario.time_step));
     gains_.push_back(DiscreteLqrGain(discrete_.back(), feedback_weight));
   }
   feedforward_.assign(world_steps_, {});
   reference_.assign(world_steps_ + 1, {});
-  RollOut(0, initial_states, plan);
+  RollOut(0, initial_states, plan, world_steps_ / plan_steps);
 }
 
 void PlanTracker::Replace(int from_step, std::span<const Eigen::VectorXd> states,
-                          const ControlPlan& plan) {
-  RollOut(from_step, states, plan);
+                          const ControlPlan& plan, int hold) {
+  if (hold < 1 || static_cast<int>(plan.size()) * hold < world_steps_ - from_step) {
+    throw std::invalid_argument("PlanTracker::Replace: the plan ends before the horizon");
+  }
+  RollOut(from_step, states, plan, hold);
 }
 
 void PlanTracker::RollOut(int from_step, std::span<const Eigen::VectorXd> states,
-                          const ControlPlan& plan) {
+                          const ControlPlan& plan, int hold) {
   const int n = static_cast<int>(discrete_.size());
   reference_[from_step].assign(states.begin(), states.end());
   for (int k = from_step; k < world_steps_; ++k) {
-    const std::vector<Eigen::Vector2d>& u = plan[(k - from_step) / hold_];
+    const std::vector<Eigen::Vector2d>& u = plan[(k - from_step) / hold];
     feedforward_[k] = u;
     reference_[k + 1].resize(n);
     for (int i = 0; i < n; ++i) {

@@ -19,19 +19,21 @@ class PlanTracker {
   PlanTracker(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
               const ControlPlan& plan, double feedback_weight);
 
-  // Replace the plan from world step `from_step` on (receding horizon), starting at `states`.
-  void Replace(int from_step, std::span<const Eigen::VectorXd> states, const ControlPlan& plan);
+  // Replace the plan from world step `from_step` on (receding horizon), starting at `states`:
+  // each control of `plan` held `hold` world steps (the tracker's own plan may have another
+  // hold: a baseline's world-step controls).
+  void Replace(int from_step, std::span<const Eigen::VectorXd> states, const ControlPlan& plan,
+               int hold);
 
   Eigen::Vector2d Control(int world_step, int vehicle, const Eigen::VectorXd& state) const;
   // Planned positions at world steps 0..K for one vehicle.
   std::vector<Eigen::Vector2d> PlannedPath(int vehicle) const;
-  int HoldSteps() const { return hold_; }
 
  private:
-  void RollOut(int from_step, std::span<const Eigen::VectorXd> states, const ControlPlan& plan);
+  void RollOut(int from_step, std::span<const Eigen::VectorXd> states, const ControlPlan& plan,
+               int hold);
 
   int world_steps_ = 0;
-  int hold_ = 1;                                 // world steps per planned control
   std::vector<sim::DiscreteDynamics> discrete_;  // at the world step
   std::vector<Eigen::MatrixXd> gains_;
   std::vector<std::vector<Eigen::Vector2d>> feedforward_;  // [k][i], world steps

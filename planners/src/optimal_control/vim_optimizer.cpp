@@ -310,17 +310,8 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   const ControlProblem coarse = problem.Coarsened(factor);
   const int n = problem.NumVehicles();
   // The start's block means, the coarse solution, then each of its controls held `factor` times.
-  ControlPlan coarse_initial(coarse.NumSteps(), std::vector<Eigen::Vector2d>(n));
-  for (int c = 0; c < coarse.NumSteps(); ++c) {
-    for (int i = 0; i < n; ++i) {
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-      for (int k = c * factor; k < (c + 1) * factor; ++k) sum += initial[k][i] / factor;
-      coarse_initial[c][i] = sum;
-    }
-  }
-  const VimResult coarse_result = RunVimOneLevel(coarse, std::move(coarse_initial), settings);
-  ControlPlan held(steps);
-  for (int k = 0; k < steps; ++k) held[k] = coarse_result.controls[k / factor];
+  const VimResult coarse_result = RunVimOneLevel(coarse, BlockMeans(initial, factor), settings);
+  ControlPlan held = Repeated(coarse_result.controls, factor, steps);
   // Same separation rows in both problems: the multipliers carry over as they are.
   // The refinement's first round costs n K per iteration: a fixed budget gives every size about
   // the same time, and small networks, whose iterations are cheap, more of them.

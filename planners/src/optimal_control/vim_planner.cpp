@@ -1,9 +1,32 @@
 #include "optimal_control/vim_planner.hpp"
 
+#include "closed_loop/predictive.hpp"
+
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/vim_optimizer.hpp"
 
 namespace trackcover::planners {
+namespace {
+
+// Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a control held
+// for two planner intervals (1 s there), and a first round of 100 iterations.
+constexpr int kReplanHold = 2;
+constexpr int kReplanIterations = 100;
+
+PlanOptimiser VimOptimiser(const VimSettings& settings) {
+  return [settings](const ControlProblem& problem, ControlPlan initial) {
+    VimResult r = RunVim(problem, std::move(initial), settings);
+    return OptimisedPlan{std::move(r.controls),
+                         r.iterations,
+                         r.converged,
+                         std::move(r.merit_history),
+                         std::move(r.coverage_history),
+                         std::move(r.violation_history),
+                         std::move(r.control_change_history)};
+  };
+}
+
+}  // namespace
 
 PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   PlannerEntry entry;
@@ -11,7 +34,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.summary =
       "geometric-transversals optimal control (section IV): Euler-Lagrange conditions solved by "
       "a consistent variational iteration, separation by augmented Lagrangian";
-  entry.params = OptimalControlParams(init_planners);
+  entry.params = OptimalControlParams(init_planners, /*closed_loop=*/true);
   const auto shared_init =
       std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
   entry.params.push_back({"update",
@@ -94,12 +117,41 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
        "2: the restart runs on a second thread beside the first run instead of "
        "after it (the same plan; leave 1 where plans already run in parallel, as "
        "in montecarlo)"});
+  entry.params.push_back(LoopParam());
+  entry.params.push_back(ReplanSpacingParam());
+  entry.params.push_back(
+      {"predictive_cell",
+       ParamType::kDouble,
+       "0",
+       0.0,
+       1e6,
+       {},
+       "m, closed loop: cell of the grid a re-plan builds the belief's predictive and its "
+       "coverage fields on (0: the smallest FoV radius / " +
+           ShortestText(kPredictiveCellsPerRadius) +
+           ", and never below the belief grid's cell; docs/closed-loop.md measures the cost)"});
+  entry.params.push_back({"replan_hold",
+                          ParamType::kInt,
+                          std::to_string(kReplanHold),
+                          1.0,
+                          1e6,
+                          {},
+                          "closed loop: a re-plan holds each control this many planner intervals "
+                          "(fewer predictive times and a smaller problem)"});
+  entry.params.push_back({"replan_iterations",
+                          ParamType::kInt,
+                          std::to_string(kReplanIterations),
+                          1.0,
+                          1e6,
+                          {},
+                          "closed loop: iterations of a re-plan's first augmented-Lagrangian "
+                          "round (warm-started: it starts near its optimum)"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
-    OptimalControlPlanner::PlanSteps(scenario, values);
+    OptimalControlPlanner::CheckParams(scenario, values);
   };
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
-    OptimalControlPlanner::PlanSteps(context.scenario(), values);
+    OptimalControlPlanner::CheckParams(context.scenario(), values);
     VimSettings settings;
     settings.update = values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian
                                                                : VimUpdate::kQuasiNewton;
@@ -113,19 +165,14 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
     settings.coarse_steps = values.Int("coarse_steps");
     settings.refine_budget = values.Double("refine_budget");
     settings.threads = values.Int("threads");
-    return std::make_unique<OptimalControlPlanner>(
-        "vim", context, values,
-        [settings](const ControlProblem& problem, ControlPlan initial) {
-          VimResult r = RunVim(problem, std::move(initial), settings);
-          return OptimisedPlan{std::move(r.controls),
-                               r.iterations,
-                               r.converged,
-                               std::move(r.merit_history),
-                               std::move(r.coverage_history),
-                               std::move(r.violation_history),
-                               std::move(r.control_change_history)};
-        },
-        shared_init);
+    VimSettings replan_settings = settings;
+    replan_settings.max_iterations = values.Int("replan_iterations");
+    BeliefReplan belief_replan;
+    belief_replan.cell = values.Double("predictive_cell");
+    belief_replan.hold = values.Int("replan_hold");
+    belief_replan.optimiser = VimOptimiser(replan_settings);
+    return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
+                                                   shared_init, std::move(belief_replan));
   };
   return entry;
 }

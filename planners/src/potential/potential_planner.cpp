@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "closed_loop/predictive.hpp"
+
 namespace trackcover::planners {
 namespace {
 
@@ -58,8 +60,9 @@ double SmallestSingularValue(const Eigen::Matrix2d& m) {
 
 }  // namespace
 
-PotentialPlanner::PotentialPlanner(const PlanningContext& context, PotentialGains gains)
-    : context_(context), gains_(gains) {}
+PotentialPlanner::PotentialPlanner(const PlanningContext& context, PotentialGains gains,
+                                   LoopSettings loop)
+    : context_(context), gains_(gains), loop_(loop) {}
 
 void PotentialPlanner::Setup(const sim::Scenario& scenario,
                              std::span<const Eigen::VectorXd> /*initial_states*/) {
@@ -85,11 +88,42 @@ void PotentialPlanner::Setup(const sim::Scenario& scenario,
     const double weakest = SmallestSingularValue(accel);
     braking_.push_back(weakest > 1e-12 ? weakest : 0.0);
   }
+  predictive_.reset();
+  if (!loop_.closed) return;
+  scenario_ = scenario;
+  predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid());
+  period_steps_ = loop_.PeriodSteps(scenario);
+  schedule_ = ReplanSchedule(period_steps_, loop_.SpacingSteps(scenario), 1, true);
 }
 
-Eigen::Vector2d PotentialPlanner::Attraction(int vehicle, int time_index,
+PotentialPlanner::Pdf PotentialPlanner::PdfAt(int step) const {
+  if (predictive_) {
+    // Stored until the next re-plan on the clock (or Tf).
+    const int last = predictive_->NumTimes() - 1;
+    const int j = std::clamp(step - predictive_from_, 0, last);
+    return {&*predictive_, &predictive_pdf_[j], j};
+  }
+  // World-step coverage index j holds t_{j+1}; f_X(t_step + lookahead) is index step+L-1.
+  const int last = static_cast<int>(pdf_.size()) - 1;
+  const int j = std::clamp(step + lookahead_steps_ - 1, 0, last);
+  return {&context_.WorldStepCoverage(), &pdf_[j], j};
+}
+
+void PotentialPlanner::ReplanOnBelief(const sim::Observation& observation) {
+  // f_X(t_j + lookahead) for j = k .. the next re-plan on the clock (or Tf), none past Tf.
+  const int k = observation.step;
+  const int remaining = scenario_.NumSteps() - k;
+  const int count = std::min(period_steps_, remaining);
+  predictive_ = ObservedPredictive(
+      observation, predictive_grid_,
+      StepTimes(scenario_, k + lookahead_steps_ - 1, 1, count), scenario_.seed);
+  predictive_pdf_ = SummarisePdf(*predictive_, scenario_.time_step);
+  predictive_from_ = k;
+}
+
+Eigen::Vector2d PotentialPlanner::Attraction(int vehicle, const Pdf& at,
                                              const Eigen::VectorXd& state) const {
-  const PdfSummary& pdf = pdf_[time_index];
+  const PdfSummary& pdf = *at.summary;
   if (pdf.peak <= 0.0) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d s = state.head<2>();
   const Eigen::Vector2d to_goal = pdf.mean - s;
@@ -99,7 +133,7 @@ Eigen::Vector2d PotentialPlanner::Attraction(int vehicle, int time_index,
 
   const double r = fov_radii_[vehicle];
   Eigen::Vector2d grad;
-  context_.WorldStepCoverage().Pd(time_index, s, r, &grad);
+  at.coverage->Pd(at.index, s, r, &grad);
   force += gains_.pd_gain * pdf.spread * grad / (pdf.peak * std::numbers::pi * r * r);
 
   const Eigen::Vector2d own_velocity = position_rate_[vehicle] * state;
@@ -194,12 +228,11 @@ Eigen::Vector2d PotentialPlanner::LimitApproach(int vehicle,
 
 void PotentialPlanner::Act(const sim::Observation& observation,
                            std::span<Eigen::Vector2d> controls) {
-  // World-step coverage index j holds t_{j+1}; f_X(t_step + lookahead) is index step+L-1.
-  const int last = static_cast<int>(pdf_.size()) - 1;
-  const int time_index = std::clamp(observation.step + lookahead_steps_ - 1, 0, last);
+  if (loop_.closed && schedule_.Due(observation)) ReplanOnBelief(observation);
+  const Pdf pdf = PdfAt(observation.step);
   const auto& states = observation.vehicle_states;
   for (int i = 0; i < static_cast<int>(controls.size()); ++i) {
-    const Eigen::Vector2d force = Attraction(i, time_index, states[i]) + Repulsion(i, states);
+    const Eigen::Vector2d force = Attraction(i, pdf, states[i]) + Repulsion(i, states);
     controls[i] = LimitApproach(i, states, Saturate(force));
   }
 }
@@ -278,8 +311,9 @@ PlannerEntry PotentialPlannerEntry() {
     gains.velocity_gain = values.Double("velocity_gain");
     gains.repulsion = values.Double("repulsion");
     gains.gap = values.Choice("repulsion_gap") == "fov" ? RepulsionGap::kFov : RepulsionGap::kHull;
-    return std::make_unique<PotentialPlanner>(context, gains);
+    return std::make_unique<PotentialPlanner>(context, gains, ReadLoopSettings(values));
   };
+  DeclareClosedLoop(entry);
   return entry;
 }
 

@@ -13,6 +13,8 @@
 //            velocity term: matches the pdf mean's velocity;
 // where mu, sigma, f_max are the mean, spread and peak of f_X(t + lookahead). The attraction is
 // capped at full control before the repulsion is added, so saturation never hides a repulsion.
+// With loop=closed, f_X is the belief's predictive (closed_loop/, docs/closed-loop.md): at every
+// re-plan, at t + lookahead for each step until the next one on the clock.
 //
 // Vehicles with momentum (a velocity state) measure every gap less the stopping distances
 // rho_m = v^2 / (2 a_max) of both sides toward each other, as Ge & Cui do, so the repulsion
@@ -25,10 +27,13 @@
 // of it; a vehicle whose momentum alone would break that brakes at full control instead. This
 // is the discrete-time form of Ge & Cui's velocity-dependent repulsion.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "closed_loop/loop_params.hpp"
+#include "closed_loop/replan_schedule.hpp"
 #include "trackcover/planners/planner_entry.hpp"
 #include "trackcover/sim/planner.hpp"
 
@@ -61,14 +66,24 @@ class PotentialPlanner : public sim::Planner {
  public:
   // The context's world-step coverage is used in place (the context outlives the planner);
   // the first Setup summarises it.
-  PotentialPlanner(const PlanningContext& context, PotentialGains gains);
+  PotentialPlanner(const PlanningContext& context, PotentialGains gains, LoopSettings loop = {});
   std::string Name() const override { return "potential"; }
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
   void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override;
+  bool UsesBelief() const override { return loop_.closed; }
 
  private:
-  Eigen::Vector2d Attraction(int vehicle, int time_index, const Eigen::VectorXd& state) const;
+  // f_X(t + lookahead) at world step `step`: the prior's, or the latest predictive's.
+  struct Pdf {
+    const sim::FastCoverage* coverage;
+    const PdfSummary* summary;
+    int index;
+  };
+  Pdf PdfAt(int step) const;
+  // A closed-loop re-plan: the predictive at t + lookahead for the steps until the next one.
+  void ReplanOnBelief(const sim::Observation& observation);
+  Eigen::Vector2d Attraction(int vehicle, const Pdf& pdf, const Eigen::VectorXd& state) const;
   Eigen::Vector2d Repulsion(int vehicle, std::span<const Eigen::VectorXd> states) const;
   // Ge & Cui's rho_m: how far the vehicle's momentum carries it toward `unit` at full braking.
   double StoppingDistance(int vehicle, const Eigen::VectorXd& state,
@@ -80,6 +95,15 @@ class PotentialPlanner : public sim::Planner {
   PotentialGains gains_;
   std::vector<PdfSummary> pdf_;  // per world-step coverage index (t_1 .. t_K)
   int lookahead_steps_ = 0;
+  LoopSettings loop_;
+  ReplanSchedule schedule_;
+  sim::Scenario scenario_;             // Setup's (closed loop)
+  sim::GridGeometry predictive_grid_;  // closed loop
+  int period_steps_ = 0;               // closed loop: the clock's re-plan period
+  // The latest re-plan's predictive: index j holds f_X(t_{from + j} + lookahead).
+  std::optional<sim::FastCoverage> predictive_;
+  std::vector<PdfSummary> predictive_pdf_;
+  int predictive_from_ = 0;
   sim::Region region_;
   std::vector<double> fov_radii_;
   std::vector<double> hull_radii_;

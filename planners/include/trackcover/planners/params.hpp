@@ -55,6 +55,8 @@ ParamValues ValidateParams(const std::string& planner, const std::vector<ParamDe
                            const std::vector<sim::PlannerParam>& given);
 
 std::string ToString(ParamType type);
+// The shortest text that reads back as `x` ("1e-09", "0.5", "1000000"), for messages.
+std::string ShortestText(double x);
 
 // Where parameter `name` was set (the file's line, or the command line), else the planner's.
 sim::SourceLocation ParamLocation(const sim::Scenario& scenario, const std::string& name);

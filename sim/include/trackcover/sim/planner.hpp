@@ -50,6 +50,7 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  virtual bool UsesBelief() const { return false; }
 };
 
 }  // namespace trackcover::sim

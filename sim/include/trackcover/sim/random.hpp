@@ -24,6 +24,7 @@ enum StreamPurpose : std::uint64_t {
   kStreamTargetTrack = 2,
   kStreamPlanner = 3,
   kStreamSampling = 4,
+  kStreamReplan = 8,  // closed-loop planners: the seed of a re-plan's predictive (index: step)
 };
 
 }  // namespace trackcover::sim

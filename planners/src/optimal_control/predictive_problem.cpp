@@ -1,0 +1,38 @@
+#include "optimal_control/predictive_problem.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "closed_loop/predictive.hpp"
+#include "trackcover/sim/coverage_field.hpp"
+
+namespace trackcover::planners {
+
+ControlProblem PredictiveProblem(const sim::Scenario& scenario, const sim::Observation& observation,
+                                 const sim::GridGeometry& grid, int plan_steps, int first,
+                                 int hold, double alpha) {
+  const int intervals = (plan_steps - first + hold - 1) / hold;
+  const int world_hold = scenario.NumSteps() / plan_steps;
+  const sim::FastCoverage predictive = ObservedPredictive(
+      observation, grid, StepTimes(scenario, first * world_hold, hold * world_hold, intervals),
+      scenario.seed);
+  std::vector<std::pair<double, std::shared_ptr<const sim::CoverageField>>> by_radius;
+  std::vector<std::shared_ptr<const sim::CoverageField>> fields;
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    const double r = sensor.fov_radius;
+    auto known = std::find_if(by_radius.begin(), by_radius.end(),
+                              [&](const auto& entry) { return entry.first == r; });
+    if (known == by_radius.end()) {
+      by_radius.emplace_back(r, std::make_shared<const sim::CoverageField>(predictive, r));
+      known = by_radius.end() - 1;
+    }
+    fields.push_back(known->second);
+  }
+  const double plan_dt = (scenario.tf - scenario.t0) / plan_steps;
+  return ControlProblem(scenario, observation.vehicle_states, std::move(fields), hold * plan_dt,
+                        intervals, alpha, hold * world_hold);
+}
+
+}  // namespace trackcover::planners

@@ -28,6 +28,13 @@ target_include_directories(bench_control_problem PRIVATE ${PROJECT_SOURCE_DIR}/p
 target_compile_definitions(bench_control_problem PRIVATE
                            TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One closed-loop vim re-plan on the belief's predictive, n = 20 (docs/closed-loop.md, "Cost").
+# White-box: planners/src.
+add_executable(bench_replan bench_replan.cpp)
+target_link_libraries(bench_replan PRIVATE trackcover::planners trackcover::sim
+                                           benchmark::benchmark trackcover_warnings)
+target_include_directories(bench_replan PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_compile_definitions(bench_replan PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Not a timing benchmark: prints the tables of docs/baselines.md on paper_fig5 through
 # planners::FlyPlan (formerly the hidden test cases "[.baselines]" and "[.tuning]", which

@@ -1,12 +1,16 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "closed_loop/replan_schedule.hpp"
 #include "planner_test_support.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/sim/random.hpp"
+#include "trackcover/sim/target_belief.hpp"
 
 using namespace trackcover;
 using planners::testing::Param;
@@ -56,4 +60,239 @@ TEST_CASE("open-loop planners fly the plans they flew before the closed loop", "
     INFO(c.planner << " with " << c.params.size() << " parameters: " << print);
     CHECK(print == c.golden);
   }
+}
+
+TEST_CASE("re-plans come every period since the last, and at a new detection after spacing",
+          "[closed_loop]") {
+  // Period 10 steps, spacing 4, on a grid of 2 steps; detection reports at steps 3-6 (one
+  // target held in view: one new detection), then at 9 and at 21.
+  planners::ReplanSchedule schedule(10, 4, 2, true);
+  const std::vector<int> reported = {3, 4, 5, 6, 9, 21};
+  std::vector<int> replans;
+  for (int k = 0; k < 40; ++k) {
+    sim::Observation observation;
+    observation.step = k;
+    observation.new_detection = std::find(reported.begin(), reported.end(), k) != reported.end();
+    if (schedule.Due(observation)) replans.push_back(k);
+  }
+  // 3 is new: served at 4 on the grid (at once: Setup's plan is no re-plan); 4-6 hold the
+  // target in view, nothing new; 9 is new, 5 steps after 4, served at 10 on the grid (before
+  // the clock's 14); the clock then runs from 10: 20; 21 is new but within 4 steps of 20, so
+  // it waits until 24; the clock runs from 24: 34.
+  CHECK(replans == std::vector<int>{4, 10, 20, 24, 34});
+  // Without detections it is the open loop's clock: every 10 steps from Setup.
+  planners::ReplanSchedule clock(10, 4, 2, false);
+  std::vector<int> ticks;
+  for (int k = 0; k < 40; ++k) {
+    sim::Observation observation;
+    observation.step = k;
+    observation.new_detection = k == 3;
+    if (clock.Due(observation)) ticks.push_back(k);
+  }
+  CHECK(ticks == std::vector<int>{10, 20, 30});
+}
+
+TEST_CASE("closed-loop parameters are refused with their location and what is expected",
+          "[closed_loop]") {
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const auto refusal = [&](const std::string& planner, std::vector<sim::PlannerParam> params) {
+    sim::Scenario scenario = testing::SmallScenario(2);
+    scenario.planner.name = planner;
+    scenario.planner.params = std::move(params);
+    try {
+      registry.Validate(scenario);
+    } catch (const sim::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const sim::SourceLocation line{"s.yaml", 12, 7};
+  for (const std::string planner : {"vim", "greedy", "potential", "direct"}) {
+    INFO(planner);
+    // Below the world's 0.1 s step: refused at the key's line.
+    const std::string below =
+        refusal(planner, {{"loop", "closed", line}, {"replan_period", "0.05", line}});
+    const std::string open_below = refusal(planner, {{"replan_period", "0.05", line}});
+    for (const std::string& what :
+         planner == "direct" ? std::vector{open_below} : std::vector{below, open_below}) {
+      CHECK_THAT(what, Catch::Contains("s.yaml:12:7"));
+      CHECK_THAT(what, Catch::Contains("planner.params.replan_period"));
+      CHECK_THAT(what, Catch::Contains("below the world's time step 0.1 s"));
+    }
+    if (planner == "direct") continue;
+    CHECK(refusal(planner, {{"loop", "closed", line}, {"replan_period", "0.1", line}}).empty());
+    CHECK(refusal(planner, {{"loop", "closed", line}, {"replan_spacing", "0", line}}).empty());
+    CHECK_THAT(refusal(planner, {{"loop", "closed", line}, {"replan_spacing", "0.01", line}}),
+               Catch::Contains("planner.params.replan_spacing"));
+    // Set for an open loop that would never read it.
+    CHECK_THAT(refusal(planner, {{"replan_spacing", "3", line}}),
+               Catch::Contains("applies to loop=closed only"));
+  }
+  // vim's open loop re-plans from the prior; greedy's and potential's never do.
+  CHECK(refusal("vim", {{"replan_period", "2", line}}).empty());
+  CHECK_THAT(refusal("greedy", {{"replan_period", "2", line}}),
+             Catch::Contains("applies to loop=closed only"));
+  CHECK_THAT(refusal("potential", {{"loop", "shut", line}}), Catch::Contains("open closed"));
+}
+
+namespace {
+
+// One sensor 15 m below a still target, x1 ~ N((100, 100), 25 I), over 6 s.
+sim::Scenario EmptiedRegionScenario() {
+  sim::Scenario s = planners::testing::StillTargetScenario({100.0, 100.0}, 25.0, 0.05, 6.0);
+  s.seed = 3;
+  sim::SensorSpec sensor;
+  sensor.fov_radius = 5.0;
+  sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
+  sensor.initial_position = Eigen::Vector2d(100.0, 85.0);
+  s.sensors = {sensor};
+  return s;
+}
+
+// The prior's belief at t, emptied by pd = 1 looks that saw nothing over x <= 100 (disks on a
+// 4 m lattice with 5 m radii cover that half plane's mass).
+std::vector<sim::TargetBelief> LeftHalfEmptied(const sim::Scenario& s, double t) {
+  std::vector<sim::TargetBelief> beliefs = {
+      sim::TargetBelief(s.target, {}, sim::MakeStream(s.seed, sim::kStreamBelief))};
+  beliefs.front().PredictTo(t);
+  std::vector<sim::Look> looks;
+  for (double x = 76.0; x <= 100.0; x += 4.0) {
+    for (double y = 72.0; y <= 128.0; y += 4.0) {
+      sim::Look look;
+      look.position = {std::min(x, 95.0), y};  // disks end at x = 100
+      look.radius = 5.0;
+      looks.push_back(look);
+    }
+  }
+  sim::UpdateBeliefs(beliefs, looks);
+  return beliefs;
+}
+
+}  // namespace
+
+TEST_CASE("a closed-loop planner steers away from where the looks saw nothing", "[closed_loop]") {
+  const sim::Scenario scenario = EmptiedRegionScenario();
+  const planners::PlanningContext context(scenario);
+  const int step = 10;  // the first re-plan on the clock, at 1 s
+  const std::vector<sim::TargetBelief> emptied = LeftHalfEmptied(scenario, scenario.TimeAt(step));
+  REQUIRE(emptied.front().ProbabilityInDisk({97.0, 100.0}, 3.0) == 0.0);
+  REQUIRE(emptied.front().MeanPosition().x() > 103.0);  // the mass left is to the right
+  for (const std::string name : {"vim", "greedy", "potential"}) {
+    // Each loop flown from the same start: the open loop heads for the prior's peak; the
+    // closed loop re-plans every second from the emptied belief (no look after it).
+    double x[2];
+    for (const bool closed : {false, true}) {
+      auto planner = planners::testing::MakePlanner(
+          context, name,
+          closed ? std::vector{Param("loop", "closed"), Param("replan_period", "1")}
+                 : std::vector<sim::PlannerParam>{});
+      CHECK(planner->UsesBelief() == closed);
+      std::vector<Eigen::VectorXd> states = {Eigen::Vector2d(100.0, 85.0)};
+      planner->Setup(scenario, states);
+      const sim::DiscreteDynamics d =
+          sim::Discretize(scenario.sensors[0].dynamics, scenario.time_step);
+      std::vector<sim::TargetBelief> beliefs = emptied;
+      std::vector<Eigen::Vector2d> u(1);
+      for (int k = 0; k < scenario.NumSteps(); ++k) {
+        sim::Observation observation;
+        observation.step = k;
+        observation.time = scenario.TimeAt(k);
+        observation.vehicle_states = states;
+        if (closed && k >= step) {
+          beliefs.front().PredictTo(observation.time);
+          observation.beliefs = beliefs;
+        }
+        planner->Act(observation, u);
+        states[0] = d.ad * states[0] + d.bd * u[0].cwiseMax(-1.0).cwiseMin(1.0);
+      }
+      x[closed] = states[0].x();
+    }
+    INFO(name << ": the open loop ends at x = " << x[0] << ", the closed loop at x = " << x[1]);
+    CHECK(std::abs(x[0] - 100.0) < 1.0);
+    CHECK(x[1] > x[0] + 2.0);
+  }
+}
+
+namespace {
+
+// One sensor on the middle of a fan of tracks over 6 s: the target leaves (20, 50) at 4-6 m/s,
+// its heading within 0.6 rad of +x.
+sim::Scenario FanScenario() {
+  sim::Scenario s = testing::SmallScenario(1);
+  s.region = {0.0, 100.0, 0.0, 100.0};
+  s.tf = 6.0;
+  s.seed = 5;
+  s.target.initial_mean = {20.0, 50.0};
+  s.target.initial_covariance = 9.0 * Eigen::Matrix2d::Identity();  // 1 m belief cells
+  s.target.intervals.front().end = 6.0;
+  s.target.intervals.front().heading = sim::ScalarDistribution::Uniform(-0.6, 0.6);
+  s.sensors[0].initial_position = Eigen::Vector2d(30.0, 50.0);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's mean",
+          "[closed_loop]") {
+  // At 2 s a look at the upper edge of the fan reports the target: the belief is then the
+  // particles that went that way. Open-loop vim keeps flying its plan for the prior's middle;
+  // closed-loop vim re-plans at once (the detection) and follows the belief.
+  const sim::Scenario scenario = FanScenario();
+  const planners::PlanningContext context(scenario);
+  const int detection_step = 20;
+  std::vector<sim::TargetBelief> beliefs = {
+      sim::TargetBelief(scenario.target, {}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
+  beliefs.front().PredictTo(scenario.TimeAt(detection_step));
+  sim::Look look;
+  look.position = {20.0 + 10.0 * std::cos(0.5), 50.0 + 10.0 * std::sin(0.5)};
+  look.radius = 5.0;
+  look.detected = true;
+  sim::UpdateBeliefs(beliefs, std::vector<sim::Look>{look});
+  // The belief's mean from the detection to Tf (no look after it).
+  std::vector<Eigen::Vector2d> mean(scenario.NumSteps() + 1);
+  {
+    sim::TargetBelief ahead = beliefs.front();
+    for (int k = detection_step; k <= scenario.NumSteps(); ++k) {
+      ahead.PredictTo(scenario.TimeAt(k));
+      mean[k] = ahead.MeanPosition();
+    }
+  }
+  int within[2] = {0, 0};
+  for (const bool closed : {false, true}) {
+    auto planner = planners::testing::MakePlanner(
+        context, "vim",
+        closed ? std::vector{Param("init", "zero"), Param("loop", "closed"),
+                             Param("replan_period", "100")}
+               : std::vector{Param("init", "zero")});
+    std::vector<Eigen::VectorXd> states;
+    for (const sim::SensorSpec& sensor : scenario.sensors)
+      states.push_back(*sensor.initial_position);
+    planner->Setup(scenario, states);
+    std::vector<sim::DiscreteDynamics> d;
+    for (const sim::SensorSpec& sensor : scenario.sensors) {
+      d.push_back(sim::Discretize(sensor.dynamics, scenario.time_step));
+    }
+    std::vector<sim::TargetBelief> flown = beliefs;
+    std::vector<Eigen::Vector2d> u(1);
+    for (int k = 0; k < scenario.NumSteps(); ++k) {
+      sim::Observation observation;
+      observation.step = k;
+      observation.time = scenario.TimeAt(k);
+      observation.vehicle_states = states;
+      if (k >= detection_step) {
+        flown.front().PredictTo(observation.time);
+        observation.beliefs = flown;
+        observation.new_detection = k == detection_step;
+      }
+      planner->Act(observation, u);
+      states[0] = d[0].ad * states[0] + d[0].bd * u[0].cwiseMax(-1.0).cwiseMin(1.0);
+      if (k + 1 > detection_step && (states[0].head<2>() - mean[k + 1]).norm() <= 5.0) {
+        ++within[closed];
+      }
+    }
+  }
+  const int after = scenario.NumSteps() - detection_step;
+  INFO("steps with a sensor within r of the belief's mean, of "
+       << after << ": open loop " << within[0] << ", closed loop " << within[1]);
+  CHECK(within[1] >= within[0] + after / 4);
 }

@@ -73,7 +73,7 @@ void DeclareClosedLoop(PlannerEntry& entry) {
     CheckLoopSettings(scenario, values, /*open_loop_replans=*/false);
   };
   entry.make = [make = std::move(entry.make)](const PlanningContext& context,
-                                               const ParamValues& values) {
+                                              const ParamValues& values) {
     CheckLoopSettings(context.scenario(), values, /*open_loop_replans=*/false);
     return make(context, values);
   };
@@ -108,8 +108,9 @@ void CheckLoopSettings(const sim::Scenario& scenario, const ParamValues& values,
   // (By value, not by the scenario's keys: a baseline made inside vim sees vim's keys.)
   const auto closed_only = [&](const std::string& name, double default_value) {
     if (values.All().count(name) == 0 || values.Double(name) == default_value) return;
-    refuse(name, name + " applies to loop=closed only, and this planner flies loop=open; set "
-                        "loop: closed, or leave " +
+    refuse(name, name +
+                     " applies to loop=closed only, and this planner flies loop=open; set "
+                     "loop: closed, or leave " +
                      name + " out");
   };
   closed_only("replan_spacing", kDefaultReplanSpacing);

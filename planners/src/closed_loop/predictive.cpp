@@ -20,7 +20,8 @@ sim::GridGeometry PredictiveGrid(const sim::Scenario& scenario, const sim::GridG
                                  double cell) {
   if (cell <= 0.0) {
     double r_min = std::numeric_limits<double>::infinity();
-    for (const sim::SensorSpec& sensor : scenario.sensors) r_min = std::min(r_min, sensor.fov_radius);
+    for (const sim::SensorSpec& sensor : scenario.sensors)
+      r_min = std::min(r_min, sensor.fov_radius);
     cell = r_min / kPredictiveCellsPerRadius;
   }
   sim::GridGeometry coarse = belief;
@@ -33,8 +34,7 @@ sim::GridGeometry PredictiveGrid(const sim::Scenario& scenario, const sim::GridG
   return coarse;
 }
 
-std::vector<double> StepTimes(const sim::Scenario& scenario, int from_step, int stride,
-                              int count) {
+std::vector<double> StepTimes(const sim::Scenario& scenario, int from_step, int stride, int count) {
   const int last = scenario.NumSteps();
   std::vector<double> times;
   times.reserve(count);

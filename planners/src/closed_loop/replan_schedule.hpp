@@ -25,11 +25,11 @@ class ReplanSchedule {
   int grid_ = 1;
   bool on_detection_ = false;
   static constexpr int kNever = -(1 << 30);
-  int last_ = 0;                // where the clock runs from: the last re-plan, or Setup's plan
-  int last_replan_ = kNever;    // the last re-plan (Setup's plan is none: a detection at 0.3 s
-                                // re-plans at once)
-  bool pending_ = false;    // a new detection not served yet
-  bool reported_ = false;   // the previous step ended with a detection report
+  int last_ = 0;              // where the clock runs from: the last re-plan, or Setup's plan
+  int last_replan_ = kNever;  // the last re-plan (Setup's plan is none: a detection at 0.3 s
+                              // re-plans at once)
+  bool pending_ = false;      // a new detection not served yet
+  bool reported_ = false;     // the previous step ended with a detection report
 };
 
 }  // namespace trackcover::planners

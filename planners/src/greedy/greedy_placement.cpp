@@ -1,5 +1,6 @@
 #include "greedy/greedy_placement.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,12 +33,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
       time_step_(scenario.time_step),
       steps_(world_steps.NumTimes()) {
   stride_ = std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds / time_step_)));
-  const double h = options.grid_spacing;
-  for (double y = region_.y_min + 0.5 * h; y < region_.y_max; y += h) {
-    for (double x = region_.x_min + 0.5 * h; x < region_.x_max; x += h) {
-      candidates_.emplace_back(x, y);
-    }
-  }
+  PlaceCandidates(options.grid_spacing);
   double min_fov = std::numeric_limits<double>::infinity();
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     if (std::find(radii_.begin(), radii_.end(), sensor.fov_radius) == radii_.end()) {
@@ -64,9 +60,19 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
   tables_ = std::move(tables);
 }
 
+void GreedyPrecomputation::PlaceCandidates(double h) {
+  candidates_.clear();
+  for (double y = region_.y_min + 0.5 * h; y < region_.y_max; y += h) {
+    for (double x = region_.x_min + 0.5 * h; x < region_.x_max; x += h) {
+      candidates_.emplace_back(x, y);
+    }
+  }
+}
+
 GreedyPrecomputation GreedyPrecomputation::Revalued(const sim::FastCoverage& coverage,
-                                                    int steps_per_time) const {
+                                                    int steps_per_time, double grid_spacing) const {
   GreedyPrecomputation revalued = *this;
+  revalued.PlaceCandidates(grid_spacing);
   revalued.coverage_ = coverage;
   revalued.steps_ = coverage.NumTimes();
   revalued.steps_per_time_ = steps_per_time;
@@ -81,14 +87,35 @@ void GreedyPrecomputation::ValueColumns() {
   // Columns: one independent task per candidate, so any thread count gives the same numbers.
   const int blocks = (steps_ + stride_ - 1) / stride_;
   columns_.assign(radii_.size(), std::vector<Column>(candidates_.size()));
+  // Where each block's marginal can give a disk of radius r any P_d: its box widened by r and
+  // the disk's edge (stencil reach, as CoverageField's tables). Elsewhere P_d is exactly 0, so
+  // skipping those candidates changes no value (most of them, on a re-plan's predictive).
+  std::vector<Eigen::AlignedBox2d> mass(blocks);
+  double cell = 0.0;
+  for (int b = 0; b < blocks; ++b) {
+    const int begin = b * stride_;
+    const sim::DensityGrid density =
+        coverage_.Density(begin + std::min(stride_, steps_ - begin) / 2);
+    if (density.nx == 0 || density.ny == 0) continue;
+    const sim::GridGeometry& g = density.grid;
+    cell = g.cell;
+    mass[b].extend(g.Node(density.ix0, density.iy0));
+    mass[b].extend(g.Node(density.ix0 + density.nx - 1, density.iy0 + density.ny - 1));
+  }
+  const double edge = (2.0 + 0.5 * (1.0 + std::sqrt(2.0))) * cell;
   auto fill = [&](int worker, int workers) {
     std::vector<double> sample(blocks);
     for (std::size_t ri = 0; ri < radii_.size(); ++ri) {
+      const double reach = radii_[ri] + edge;
       for (std::size_t c = worker; c < candidates_.size(); c += workers) {
         int first = blocks;
         for (int b = 0; b < blocks; ++b) {
           const int begin = b * stride_;  // 0-based coverage index of the block's first step
           const int length = std::min(stride_, steps_ - begin);
+          if (mass[b].isEmpty() || mass[b].exteriorDistance(candidates_[c]) > reach) {
+            sample[b] = 0.0;
+            continue;
+          }
           sample[b] = length * steps_per_time_ *
                       coverage_.Pd(begin + length / 2, candidates_[c], radii_[ri]);
           if (sample[b] > 0.0 && first == blocks) first = b;

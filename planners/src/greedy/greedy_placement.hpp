@@ -53,11 +53,13 @@ class GreedyPrecomputation {
   GreedyPrecomputation(const sim::FastCoverage& world_steps, const sim::Scenario& scenario,
                        const GreedyOptions& options);
 
-  // The same candidates and arrival tables with the columns valued on `coverage` instead, whose
-  // time j stands for the steps_per_time world steps that end (j + 1) steps_per_time steps
-  // after the placement starts: a closed-loop re-plan's predictive over the remaining horizon,
-  // placed from where the vehicles are then (arrival counted from there, as from rest).
-  GreedyPrecomputation Revalued(const sim::FastCoverage& coverage, int steps_per_time) const;
+  // The same arrival tables with candidates every `grid_spacing` m valued on `coverage`
+  // instead, whose time j stands for the steps_per_time world steps that end
+  // (j + 1) steps_per_time steps after the placement starts: a closed-loop re-plan's predictive
+  // over the remaining horizon, placed from where the vehicles are then (arrival counted from
+  // there, as from rest).
+  GreedyPrecomputation Revalued(const sim::FastCoverage& coverage, int steps_per_time,
+                                double grid_spacing) const;
 
   // Sites for `scenario`'s sensors from `starts`: the scenario may differ from the one given
   // to the constructor only in its seed and in which of the precomputed sensor kinds (FoV
@@ -75,6 +77,8 @@ class GreedyPrecomputation {
     int radius = 0;
     int table = -1;
   };
+  // candidates_ every h m over the region (cell centres).
+  void PlaceCandidates(double h);
   // columns_, column_totals_ and by_total_ from coverage_, stride_ and steps_per_time_.
   void ValueColumns();
   // The first coverage index a value counts from world step first_step (1-based) on.
@@ -100,7 +104,7 @@ class GreedyPrecomputation {
   // every round (n^2 C at n = 200), stops at the first total below the best value found.
   std::vector<std::vector<double>> column_totals_;
   std::vector<std::vector<int>> by_total_;
-  std::vector<sim::VehicleDynamics> dynamics_;  // distinct dynamics (kArrival only)
+  std::vector<sim::VehicleDynamics> dynamics_;               // distinct dynamics (kArrival only)
   std::shared_ptr<const std::vector<ArrivalTable>> tables_;  // one per dynamics_
 };
 

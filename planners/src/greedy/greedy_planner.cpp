@@ -35,8 +35,7 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
   report_.objective_history = placement_.objective;
   if (!loop_.closed) return;
   predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid());
-  schedule_ =
-      ReplanSchedule(loop_.PeriodSteps(scenario), loop_.SpacingSteps(scenario), 1, true);
+  schedule_ = ReplanSchedule(loop_.PeriodSteps(scenario), loop_.SpacingSteps(scenario), 1, true);
 }
 
 void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
@@ -80,16 +79,26 @@ void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
   report_.max_constraint_violation = MaxSeparationViolation(assigned_sites_, radii);
 }
 
+namespace {
+
+// A re-plan's candidates are this many times sparser than Setup's (each is refined by the same
+// compass search): a quarter of the columns and of the placement's scan, which is most of a
+// re-plan's time on paper_fig5 (docs/closed-loop.md, "Greedy").
+constexpr double kReplanSpacing = 2.0;
+
+}  // namespace
+
 void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
   // The predictive at the middle of every column block of the remaining horizon, each standing
   // for its block's world steps.
   const int k = observation.step;
-  const int block = std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds /
-                                                             scenario_.time_step)));
+  const int block =
+      std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds / scenario_.time_step)));
   const int times = (scenario_.NumSteps() - k + block - 1) / block;
   const sim::FastCoverage predictive = ObservedPredictive(
       observation, predictive_grid_, StepTimes(scenario_, k, block, times), scenario_.seed);
-  Deploy(precomputation_->Revalued(predictive, block), k, observation.vehicle_states);
+  Deploy(precomputation_->Revalued(predictive, block, kReplanSpacing * options_.grid_spacing), k,
+         observation.vehicle_states);
 }
 
 void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {

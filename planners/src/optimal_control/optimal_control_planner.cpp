@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "closed_loop/predictive.hpp"
-#include "optimal_control/predictive_problem.hpp"
+#include "optimal_control/belief_replan.hpp"
 #include "trackcover/sim/world.hpp"
 
 namespace trackcover::planners {
@@ -228,20 +228,12 @@ void OptimalControlPlanner::ReplanOnPrior(const sim::Observation& observation) {
 
 void OptimalControlPlanner::ReplanOnBelief(const sim::Observation& observation) {
   const int first = observation.step / hold_;
-  const int remaining = plan_steps_ - first;
-  const int hold = belief_replan_.hold;
-  const ControlProblem problem = PredictiveProblem(scenario_, observation, predictive_grid_,
-                                                   plan_steps_, first, hold, alpha_);
-  ControlPlan start = BlockMeans(ControlPlan(plan_.begin() + first, plan_.end()), hold);
-  OptimisedPlan result = belief_replan_.optimiser(problem, start);
-  Account(result);
-  // Never fly a plan the predictive rates below the one it started from.
-  const SeparationMultipliers none;
-  const bool keep_start =
-      problem.Evaluate(result.controls, none).coverage < problem.Evaluate(start, none).coverage;
-  const ControlPlan& flown = keep_start ? start : result.controls;
-  report_.max_constraint_violation = problem.MaxViolation(flown);
-  Fly(observation, Repeated(flown, hold, remaining));
+  ReplannedTail replanned =
+      ReplanTail(scenario_, observation, predictive_grid_, plan_steps_, first, belief_replan_,
+                 alpha_, ControlPlan(plan_.begin() + first, plan_.end()));
+  Account(replanned.optimised);
+  report_.max_constraint_violation = replanned.max_violation;
+  Fly(observation, std::move(replanned.controls));
 }
 
 void OptimalControlPlanner::Fly(const sim::Observation& observation, ControlPlan tail) {

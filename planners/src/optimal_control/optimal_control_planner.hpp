@@ -3,13 +3,14 @@
 // guess from a baseline's flown controls, the acceptance check against the start, and flying the
 // plan in the closed loop through PlanTracker, with optional re-planning: from the prior (the
 // open loop's receding horizon) or, with loop=closed (vim), from the belief's predictive.
-#include <functional>
 #include <memory>
 #include <string>
 
 #include "closed_loop/loop_params.hpp"
 #include "closed_loop/replan_schedule.hpp"
+#include "optimal_control/belief_replan.hpp"
 #include "optimal_control/control_problem.hpp"
+#include "optimal_control/plan_optimiser.hpp"
 #include "optimal_control/plan_tracker.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/planners/params.hpp"
@@ -18,29 +19,9 @@
 
 namespace trackcover::planners {
 
-struct OptimisedPlan {
-  ControlPlan controls;
-  int iterations = 0;
-  bool converged = false;
-  std::vector<double> objective_history;
-  std::vector<double> coverage_history;  // the three below may be empty
-  std::vector<double> violation_history;
-  std::vector<double> control_change_history;
-};
-
 // The planners whose flown controls may start the optimisation (the `init` choices besides
 // zero), handed in by whoever registers the planner: planners never look up the registry.
 using InitialGuessPlanners = std::shared_ptr<const std::vector<PlannerEntry>>;
-
-// Solves the problem from an initial guess.
-using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
-
-// How a planner with loop=closed re-plans on the belief (docs/closed-loop.md).
-struct BeliefReplan {
-  double cell = 0.0;        // m, the predictive's grid (PredictiveGrid: 0 chooses)
-  int hold = 1;             // planner intervals per control of a re-plan
-  PlanOptimiser optimiser;  // the re-plans' optimiser
-};
 
 class OptimalControlPlanner : public sim::Planner {
  public:

@@ -26,7 +26,34 @@ PlanOptimiser VimOptimiser(const VimSettings& settings) {
   };
 }
 
+VimSettings ReadVimSettings(const ParamValues& values) {
+  VimSettings settings;
+  settings.update =
+      values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian : VimUpdate::kQuasiNewton;
+  settings.max_iterations = values.Int("max_iterations");
+  settings.round_iterations = values.Int("round_iterations");
+  settings.initial_rho = values.Double("initial_rho");
+  settings.restart_rho = values.Double("restart_rho");
+  settings.max_rounds = values.Int("max_rounds");
+  settings.tolerance_merit = values.Double("tolerance");
+  settings.tolerance_control = values.Double("tolerance");
+  settings.coarse_steps = values.Int("coarse_steps");
+  settings.refine_budget = values.Double("refine_budget");
+  settings.threads = values.Int("threads");
+  return settings;
+}
+
 }  // namespace
+
+BeliefReplan VimBeliefReplan(const ParamValues& values) {
+  VimSettings settings = ReadVimSettings(values);
+  settings.max_iterations = values.Int("replan_iterations");
+  BeliefReplan replan;
+  replan.cell = values.Double("predictive_cell");
+  replan.hold = values.Int("replan_hold");
+  replan.optimiser = VimOptimiser(settings);
+  return replan;
+}
 
 PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   PlannerEntry entry;
@@ -152,27 +179,9 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(context.scenario(), values);
-    VimSettings settings;
-    settings.update = values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian
-                                                               : VimUpdate::kQuasiNewton;
-    settings.max_iterations = values.Int("max_iterations");
-    settings.round_iterations = values.Int("round_iterations");
-    settings.initial_rho = values.Double("initial_rho");
-    settings.restart_rho = values.Double("restart_rho");
-    settings.max_rounds = values.Int("max_rounds");
-    settings.tolerance_merit = values.Double("tolerance");
-    settings.tolerance_control = values.Double("tolerance");
-    settings.coarse_steps = values.Int("coarse_steps");
-    settings.refine_budget = values.Double("refine_budget");
-    settings.threads = values.Int("threads");
-    VimSettings replan_settings = settings;
-    replan_settings.max_iterations = values.Int("replan_iterations");
-    BeliefReplan belief_replan;
-    belief_replan.cell = values.Double("predictive_cell");
-    belief_replan.hold = values.Int("replan_hold");
-    belief_replan.optimiser = VimOptimiser(replan_settings);
+    const VimSettings settings = ReadVimSettings(values);
     return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
-                                                   shared_init, std::move(belief_replan));
+                                                   shared_init, VimBeliefReplan(values));
   };
   return entry;
 }

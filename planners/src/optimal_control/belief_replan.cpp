@@ -1,4 +1,4 @@
-#include "optimal_control/predictive_problem.hpp"
+#include "optimal_control/belief_replan.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -11,8 +11,8 @@
 namespace trackcover::planners {
 
 ControlProblem PredictiveProblem(const sim::Scenario& scenario, const sim::Observation& observation,
-                                 const sim::GridGeometry& grid, int plan_steps, int first,
-                                 int hold, double alpha) {
+                                 const sim::GridGeometry& grid, int plan_steps, int first, int hold,
+                                 double alpha) {
   const int intervals = (plan_steps - first + hold - 1) / hold;
   const int world_hold = scenario.NumSteps() / plan_steps;
   const sim::FastCoverage predictive = ObservedPredictive(
@@ -33,6 +33,25 @@ ControlProblem PredictiveProblem(const sim::Scenario& scenario, const sim::Obser
   const double plan_dt = (scenario.tf - scenario.t0) / plan_steps;
   return ControlProblem(scenario, observation.vehicle_states, std::move(fields), hold * plan_dt,
                         intervals, alpha, hold * world_hold);
+}
+
+ReplannedTail ReplanTail(const sim::Scenario& scenario, const sim::Observation& observation,
+                         const sim::GridGeometry& grid, int plan_steps, int first,
+                         const BeliefReplan& replan, double alpha, const ControlPlan& tail) {
+  const ControlProblem problem =
+      PredictiveProblem(scenario, observation, grid, plan_steps, first, replan.hold, alpha);
+  ControlPlan start = BlockMeans(tail, replan.hold);
+  ReplannedTail replanned;
+  replanned.optimised = replan.optimiser(problem, start);
+  const SeparationMultipliers none;
+  replanned.start_coverage = problem.Evaluate(start, none).coverage;
+  replanned.coverage = problem.Evaluate(replanned.optimised.controls, none).coverage;
+  const bool keep_start = replanned.coverage < replanned.start_coverage;
+  if (keep_start) replanned.coverage = replanned.start_coverage;
+  const ControlPlan& flown = keep_start ? start : replanned.optimised.controls;
+  replanned.max_violation = problem.MaxViolation(flown);
+  replanned.controls = Repeated(flown, replan.hold, plan_steps - first);
+  return replanned;
 }
 
 }  // namespace trackcover::planners

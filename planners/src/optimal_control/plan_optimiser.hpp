@@ -1,0 +1,23 @@
+#pragma once
+// What the optimal-control planners hand their optimiser (vim's or direct's) and get back.
+#include <functional>
+#include <vector>
+
+#include "optimal_control/control_problem.hpp"
+
+namespace trackcover::planners {
+
+struct OptimisedPlan {
+  ControlPlan controls;
+  int iterations = 0;
+  bool converged = false;
+  std::vector<double> objective_history;
+  std::vector<double> coverage_history;  // the three below may be empty
+  std::vector<double> violation_history;
+  std::vector<double> control_change_history;
+};
+
+// Solves the problem from an initial guess.
+using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
+
+}  // namespace trackcover::planners

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "montecarlo_test_support.hpp"
+#include "support/scripted_planner.hpp"
 #include "trackcover/eval/closed_loop.hpp"
 #include "trackcover/eval/journal.hpp"
 #include "trackcover/eval/montecarlo.hpp"
@@ -45,6 +46,17 @@ planners::PlannerEntry PursueEntry(bool copyable, int* made) {
     return std::make_unique<Pursue>(copyable);
   };
   return entry;
+}
+
+// Four sensors around where the target is expected after one step (heading about -pi/4 at
+// about 14.5 m/s), so that most tracks are inside a FoV at once.
+void PlaceSensorsOnThePath(sim::Scenario& scenario) {
+  const Eigen::Vector2d expected =
+      scenario.targets[0].model.initial_mean + 0.5 * 14.5 * Eigen::Vector2d(1.0, -1.0).normalized();
+  for (int i = 0; i < 4; ++i) {
+    scenario.sensors[i].initial_position =
+        expected + 3.0 * Eigen::Vector2d(i % 2 ? 1 : -1, i / 2 ? 1 : -1);
+  }
 }
 
 // Everything but the timings.
@@ -105,14 +117,7 @@ TEST_CASE("a reacting planner flies each track in the world, and its copies fly 
   const planners::PlanningContext& context = testing::PaperFig5Context(0.5);
   sim::Scenario scenario = context.scenario();
   scenario.seed = 8;
-  // Four sensors around where the target is expected after one step (heading about -pi/4 at
-  // about 14.5 m/s), so that most tracks are reported at once.
-  const Eigen::Vector2d expected =
-      scenario.targets[0].model.initial_mean + 0.5 * 14.5 * Eigen::Vector2d(1.0, -1.0).normalized();
-  for (int i = 0; i < 4; ++i) {
-    scenario.sensors[i].initial_position =
-        expected + 3.0 * Eigen::Vector2d(i % 2 ? 1 : -1, i / 2 ? 1 : -1);
-  }
+  PlaceSensorsOnThePath(scenario);
   int made = 0;
   const planners::PlannerEntry copyable = PursueEntry(true, &made);
   const planners::PlannerEntry fresh = PursueEntry(false, &made);
@@ -155,9 +160,16 @@ TEST_CASE("a reacting planner flies each track in the world, and its copies fly 
 TEST_CASE("with P_d < 1 and false alarms the reports are the world's draws",
           "[montecarlo][closed-loop]") {
   const planners::PlanningContext& context = testing::PaperFig5Context(0.5);
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry& grid = *registry.Find("grid");
-  sim::Scenario clean = eval::ConditionScenario(context.scenario(), "grid", 3);
+  // The sensors stay where they start, four of them on the target's early path.
+  planners::PlannerEntry still;
+  still.name = "still";
+  still.make = [](const planners::PlanningContext& c, const planners::ParamValues&) {
+    return std::make_unique<testing::ConstantPlanner>(
+        std::vector<Eigen::Vector2d>(c.scenario().sensors.size(), Eigen::Vector2d::Zero()));
+  };
+  sim::Scenario clean = context.scenario();
+  clean.seed = 3;
+  PlaceSensorsOnThePath(clean);
   sim::Scenario noisy = clean;
   for (sim::SensorSpec& sensor : noisy.sensors) {
     sensor.detection_probability = 0.5;
@@ -166,21 +178,24 @@ TEST_CASE("with P_d < 1 and false alarms the reports are the world's draws",
   CHECK_FALSE(eval::RandomReports(clean));
   CHECK(eval::RandomReports(noisy));
   const int missions = 16;
-  const eval::DetectionRecord sure = eval::FlyClosedLoop(context, grid, clean, missions).detections;
+  const eval::DetectionRecord sure =
+      eval::FlyClosedLoop(context, still, clean, missions).detections;
   const eval::DetectionRecord drawn =
-      eval::FlyClosedLoop(context, grid, noisy, missions).detections;
-  // grid does not react, so the flights are the same: a report needs the target inside a FoV,
-  // and half the looks at it miss (most tracks cross a FoV within one 0.5 s step).
-  int inside = 0, reported = 0;
+      eval::FlyClosedLoop(context, still, noisy, missions).detections;
+  // The flights are the same: a report needs the target inside a FoV, and half the looks at it
+  // miss.
+  int inside = 0, reported = 0, later = 0;
   for (int m = 0; m < missions; ++m) {
     inside += sure.first_report[m] > 0;
     if (drawn.first_report[m] == 0) continue;
     ++reported;
     CHECK(sure.first_report[m] > 0);
     CHECK(drawn.first_report[m] >= sure.first_report[m]);
+    later += drawn.first_report[m] > sure.first_report[m];
   }
+  CHECK(inside >= missions / 2);
   CHECK(reported > 0);
-  CHECK(reported < inside);
+  CHECK(later > 0);
   CHECK(sure.false_detections == 0);
   // Poisson(0.01) per sensor and step: 16 missions x 20 sensors x 100 steps, mean 320, SD 17.9.
   const double expected = missions * 20 * 100 * 0.01;

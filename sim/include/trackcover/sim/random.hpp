@@ -31,7 +31,8 @@ enum StreamPurpose : std::uint64_t {
   kStreamDetections = 5,        // the world's detection and false-alarm draws (index: step)
   kStreamBelief = 6,            // a target belief's prior particles and resampling (index: m)
   kStreamBeliefPredictive = 7,  // PredictiveCoverage's future maneuvers (index: belief)
-  kStreamMission = 8,  // the closed-loop Monte-Carlo's mission m of a condition: its world's seed
+  kStreamReplan = 8,   // closed-loop planners: the seed of a re-plan's predictive (index: step)
+  kStreamMission = 9,  // the closed-loop Monte-Carlo's mission m of a condition: its world's seed
 };
 
 }  // namespace trackcover::sim

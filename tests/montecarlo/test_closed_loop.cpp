@@ -202,3 +202,55 @@ TEST_CASE("with P_d < 1 and false alarms the reports are the world's draws",
   CHECK(std::abs(static_cast<double>(drawn.false_detections) - expected) <
         5.0 * std::sqrt(expected));
 }
+
+namespace {
+
+// The planner it wraps, but not copyable: FlyClosedLoop then sets one up for every mission.
+class Uncopyable : public sim::Planner {
+ public:
+  explicit Uncopyable(std::unique_ptr<sim::Planner> planner) : planner_(std::move(planner)) {}
+  std::string Name() const override { return planner_->Name(); }
+  void Setup(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states) override {
+    planner_->Setup(scenario, states);
+  }
+  void Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) override {
+    planner_->Act(observation, controls);
+  }
+  bool UsesBelief() const override { return planner_->UsesBelief(); }
+
+ private:
+  std::unique_ptr<sim::Planner> planner_;
+};
+
+}  // namespace
+
+TEST_CASE("copies of the closed-loop planners fly as planners set up for each mission",
+          "[montecarlo][closed-loop]") {
+  const planners::PlanningContext& context = testing::PaperFig5Context(0.5);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  // potential: the cheapest closed-loop planner (vim and greedy copy the same way).
+  const std::string name = "potential";
+  sim::Scenario base = context.scenario();
+  base.planner.name = name;  // re-planning every 10 s keeps the test cheap
+  base.planner.params = {{"replan_period", "10", {"test", 0, 0}}};
+  const sim::Scenario scenario = eval::LabelScenario(base, registry, name + ":closed", 5);
+  const planners::PlannerEntry& entry = *registry.Find(name);
+  planners::PlannerEntry uncopyable = entry;
+  uncopyable.make = [&entry](const planners::PlanningContext& c,
+                             const planners::ParamValues& values) {
+    return std::make_unique<Uncopyable>(entry.make(c, values));
+  };
+  REQUIRE(scenario.planner.name == name);
+  REQUIRE(scenario.planner.params.size() == 2);  // the file's, and the label's loop
+  CHECK(scenario.planner.params[1].key == "loop");
+  CHECK(scenario.planner.params[1].value == "closed");
+  const sim::Scenario open = eval::LabelScenario(context.scenario(), registry, name, 5);
+  REQUIRE(open.planner.params.size() == 1);
+  CHECK(open.planner.params[0].value == "open");
+  const eval::PlannerOutcome copied = eval::FlyClosedLoop(context, entry, scenario, 2);
+  const eval::PlannerOutcome set_up = eval::FlyClosedLoop(context, uncopyable, scenario, 2);
+  CHECK(Reproducible(copied) == Reproducible(set_up));
+  // It is the closed loop: the planner reads the belief the world keeps.
+  CHECK(entry.make(context, planners::ValidateParams(name, entry.params, scenario.planner.params))
+            ->UsesBelief());
+}

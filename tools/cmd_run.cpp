@@ -1,5 +1,7 @@
 // `trackcover run FILE`: one closed-loop mission against sampled target tracks, written to
 // CSV tables and summary.json.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "cli_common.hpp"
@@ -11,8 +13,25 @@
 #include "trackcover/render/heatmap.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/mission_io.hpp"
+#include "trackcover/sim/resources.hpp"
 
 namespace trackcover::tools {
+namespace {
+
+// Steps between belief snapshots: every step a frame can show (a frame every 1 / (fps dt)
+// steps), coarser when the snapshots would pass sim::limits::kMaxBeliefSnapshotBytes.
+int BeliefStride(const sim::Scenario& scenario, const RunOptions& options) {
+  const double frame_steps =
+      std::max(1.0, std::floor(1.0 / (options.video.fps * scenario.time_step)));
+  const int targets = options.targets > 0 ? options.targets : scenario.NumTargets();
+  const double per_step = static_cast<double>(scenario.belief.particles) * targets *
+                          static_cast<double>(sizeof(sim::Particle));
+  const double budget_steps = std::max(1.0, sim::limits::kMaxBeliefSnapshotBytes / per_step);
+  const double stride = std::max(frame_steps, std::ceil(scenario.NumSteps() / budget_steps));
+  return static_cast<int>(std::min(stride, static_cast<double>(scenario.NumSteps())));
+}
+
+}  // namespace
 
 void RunCommand(const RunOptions& options) {
   const sim::Scenario scenario = LoadScenarioWithOverrides(options.file, options.overrides);
@@ -20,7 +39,9 @@ void RunCommand(const RunOptions& options) {
   planners::PreflightOptions preflight;
   preflight.world_steps = false;  // the mission evaluates nothing at the world's steps itself
   planners::CheckBeforeWork(registry, scenario, preflight);
-  CheckMissionTargets(scenario, options.targets, "--targets");
+  // Track m follows the scenario's target m mod NumTargets() (Scenario::TargetModelOf).
+  const int targets = options.targets > 0 ? options.targets : scenario.NumTargets();
+  CheckMissionTargets(scenario, targets, "--targets");
   const std::filesystem::path out = OutputFolder(options.out, OutputKind::kRun, scenario);
   // Refuse a non-empty directory before the mission, but create it only once there is a
   // complete record to write: a rejected or failed run leaves nothing behind.
@@ -31,7 +52,10 @@ void RunCommand(const RunOptions& options) {
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
 
   sim::MissionOptions mission_options;
-  mission_options.num_targets = options.targets;
+  mission_options.num_targets = targets;
+  // A video shows the beliefs learning: one snapshot per step the frames show, as far as
+  // kMaxBeliefSnapshotBytes allows.
+  if (options.video.Wanted()) mission_options.belief_stride = BeliefStride(scenario, options);
   ProgressBar progress("run " + scenario.name + " / " + scenario.planner.name);
   mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
   const sim::MissionRecord record =
@@ -47,9 +71,11 @@ void RunCommand(const RunOptions& options) {
                                   : "none",
       record.wall_seconds, out.c_str());
   if (options.video.Wanted()) {
+    // The prior's heat map does not learn: with beliefs recorded the frames show those instead.
     const render::Heatmap heatmap(context.Coverage());
+    DensitySource prior = [&heatmap](double t) { return heatmap.At(t); };
     RenderMissionVideo(scenario, record, *planner, options.video,
-                       [&heatmap](double t) { return heatmap.At(t); });
+                       record.beliefs.empty() ? prior : DensitySource{});
     if (!options.video.video.empty()) std::printf("video -> %s\n", options.video.video.c_str());
     if (!options.video.frames.empty()) {
       std::printf("frames -> %s\n", options.video.frames.c_str());

@@ -39,7 +39,7 @@ void PrintSummary(const sim::Scenario& s, const planners::PlannerEntry& planner,
     const std::string label =
         s.targets.size() == 1 && s.targets[g].count == 1
             ? "target    "
-            : "target " + std::to_string(g) + " (x" + std::to_string(s.targets[g].count) + ")";
+            : "target " + std::to_string(g) + " (count " + std::to_string(s.targets[g].count) + ")";
     std::printf("%s x1 ~ N([%g, %g], [[%g, %g], [%g, %g]]), %zu intervals\n", label.c_str(), mu.x(),
                 mu.y(), cov(0, 0), cov(0, 1), cov(1, 0), cov(1, 1), target.intervals.size());
     for (std::size_t j = 0; j < target.intervals.size(); ++j) {

@@ -159,7 +159,8 @@ CLI::App* AddRun(CLI::App& app, RunOptions& o, Conversions& conversions) {
   AddOverrides(*cmd, o.overrides, conversions,
                "seed of initial positions, target tracks and planner randomness");
   AddValue(*cmd, "--out", o.out, "output directory (default out/<scenario>_<planner>_seed<S>)");
-  conversions.Int(*cmd, "--targets", o.targets, 1, 1000000, "number of sampled target tracks");
+  conversions.Int(*cmd, "--targets", o.targets, 1, 1000000,
+                  "number of sampled target tracks (default: the scenario's targets)");
   cmd->add_flag("--force", o.force, "allow an output directory that already holds files");
   AddValue(*cmd, "--video", o.video.video, "also render the mission to this H.264 MP4");
   AddValue(*cmd, "--frames", o.video.frames, "also write every frame as PNG into DIR");

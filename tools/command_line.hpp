@@ -36,7 +36,7 @@ struct RunOptions {
   std::string file;
   ScenarioOverrides overrides;
   std::string out;
-  int targets = 1;
+  int targets = 0;  // 0: the scenario's targets (Scenario::NumTargets)
   bool force = false;
   VideoRequest video;
 };

@@ -58,11 +58,13 @@ PlanResult Plan(const sim::Scenario& base, const std::string& planner,
 }
 
 std::shared_ptr<Mission> Run(const sim::Scenario& base, const std::optional<std::string>& planner,
-                             std::optional<std::uint64_t> seed, int targets, const py::dict& params,
-                             const py::list& python_planners) {
-  if (targets < 0) throw sim::InputError("targets must be >= 0");
+                             std::optional<std::uint64_t> seed, std::optional<int> asked,
+                             const py::dict& params, const py::list& python_planners) {
+  if (asked && *asked < 0) throw sim::InputError("targets must be >= 0");
   auto mission = std::make_shared<Mission>();
   mission->scenario = WithPlanner(base, planner.value_or(base.planner.name), seed, params);
+  // None: the scenario's targets; track m follows target m mod their number.
+  const int targets = asked.value_or(mission->scenario.NumTargets());
   const sim::ResourceEstimate estimate = sim::EstimateResources(mission->scenario, targets);
   if (!(estimate.mission_bytes + estimate.belief_bytes <= sim::limits::kMemoryBytes)) {
     throw sim::InputError("targets = " + std::to_string(targets) + ": the mission record needs " +

@@ -74,12 +74,13 @@ def plan(scenario, planner="vim", seed=None, params=None, threads=1):
                              _registered_entries())
 
 
-def run(scenario, planner=None, seed=None, targets=1, params=None):
+def run(scenario, planner=None, seed=None, targets=None, params=None):
     """One closed-loop mission against `targets` sampled tracks: a Mission with arrays.
 
     ``trajectories`` (K+1, n, 2), ``controls`` (K, n, 2), ``targets`` (K+1, M, 2),
     ``detections`` and ``contacts`` (dicts of equal-length arrays), ``summary`` (summary.json).
-    `planner` defaults to the scenario's.
+    `planner` defaults to the scenario's, `targets` to the scenario's targets (track m follows
+    target m mod their number).
     """
     return _trackcover._run(scenario, planner, seed, targets, dict(params or {}),
                             _registered_entries())

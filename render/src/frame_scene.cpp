@@ -43,11 +43,18 @@ Scene BuildFrameScene(const FrameState& state, int width, int height, const MapS
   std::snprintf(title, sizeof title, "%s  \xc2\xb7  planner %s  \xc2\xb7  t = %.2f s",
                 state.scenario.c_str(), state.planner.c_str(), state.time);
   scene.Add(Text{title, layout.title, st.title_size, st.title});
-  char subtitle[256];
+  char false_alarms[64] = "";
+  if (state.false_alarm) {
+    std::snprintf(false_alarms, sizeof false_alarms, ", false alarms: %zu",
+                  state.false_alarms.size());
+  }
+  char subtitle[320];
   std::snprintf(subtitle, sizeof subtitle,
-                "%zu sensors  \xc2\xb7  step %d  \xc2\xb7  detection events so far: %d%s",
-                state.vehicles.size(), state.step, state.detections_so_far,
-                state.density ? "" : "  \xc2\xb7  (no pdf)");
+                "%zu sensors  \xc2\xb7  step %d  \xc2\xb7  detection events so far: %d%s%s",
+                state.vehicles.size(), state.step, state.detections_so_far, false_alarms,
+                state.beliefs   ? "  \xc2\xb7  belief from every look"
+                : state.density ? ""
+                                : "  \xc2\xb7  (no pdf)");
   scene.Add(Text{subtitle,
                  {layout.title.x, layout.title.y + st.subtitle_size * 1.6f},
                  st.subtitle_size,
@@ -66,6 +73,8 @@ Scene BuildFrameScene(const FrameState& state, int width, int height, const MapS
   LegendOptions options;
   options.planned_paths = std::any_of(state.vehicles.begin(), state.vehicles.end(),
                                       [](const VehicleView& v) { return !v.planned.empty(); });
+  options.false_alarms = state.false_alarm;
+  options.beliefs = state.beliefs;
   legend.y1 = legend.y0 + LegendHeight(st, options);
   AppendLegend(scene, legend, st, options);
   return scene;

@@ -53,8 +53,12 @@ FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecor
   std::vector<int> marked_targets;  // targets already marked at `marked_step`
   for (const sim::DetectionEvent& e : record.detections) {
     if (e.step > k) break;  // events are in step order
-    ++state.detections_so_far;
     if (e.step == k && e.sensor < n) state.vehicles[e.sensor].detecting = true;
+    if (e.target == sim::DetectionEvent::kFalseAlarm) {
+      state.false_alarms.push_back(e.position);
+      continue;
+    }
+    ++state.detections_so_far;
     // One mark per step and target: several sensors seeing it at once mark the same spot.
     if (e.step != marked_step) {
       marked_step = e.step;
@@ -67,6 +71,24 @@ FrameState MakeFrameState(const sim::Scenario& scenario, const sim::MissionRecor
     }
     marked_targets.push_back(e.target);
     state.detections.push_back(record.target_positions[e.step][e.target]);
+  }
+  for (const sim::SensorSpec& sensor : scenario.sensors) {
+    state.false_alarm = state.false_alarm || sensor.false_alarm_rate > 0.0;
+  }
+  state.beliefs = !record.beliefs.empty();
+  // Snapshots are in step order: the last one at or before k.
+  const sim::BeliefSnapshot* shown = nullptr;
+  for (const sim::BeliefSnapshot& b : record.beliefs) {
+    if (b.step > k) break;
+    shown = &b;
+  }
+  if (shown) {
+    for (const std::vector<sim::Particle>& belief : shown->particles) {
+      const double n_particles = static_cast<double>(belief.size());
+      for (const sim::Particle& p : belief) {
+        state.particles.push_back({p.position, static_cast<float>(p.weight * n_particles)});
+      }
+    }
   }
   for (const sim::ContactEvent& e : record.contacts) {
     if (e.step > k) break;

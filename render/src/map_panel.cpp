@@ -25,8 +25,8 @@ MapStyle MapStyle::Scaled(float factor) const {
   for (float* v :
        {&s.vehicle_radius, &s.fov_min_radius, &s.fov_outline_width, &s.trail_width,
         &s.planned_width, &s.planned_dash, &s.planned_gap, &s.target_size, &s.target_track_width,
-        &s.event_size, &s.highlight_width, &s.title_size, &s.subtitle_size, &s.legend_size,
-        &s.axes.font_size, &s.axes.tick_length, &s.axes.line_width}) {
+        &s.event_size, &s.particle_size, &s.highlight_width, &s.title_size, &s.subtitle_size,
+        &s.legend_size, &s.axes.font_size, &s.axes.tick_length, &s.axes.line_width}) {
     *v *= factor;
   }
   return s;
@@ -62,6 +62,14 @@ void AppendMapContents(Scene& scene, const FrameState& state, const Mapping& map
   scene.Add(FilledRect{plot, style.region});
   if (state.density && !state.density->Empty()) {
     scene.Add(DensityRaster(*state.density, mapping, state.density->Max()));
+  }
+  // The beliefs under everything else: a particle's opacity grows with its weight, so the
+  // mass the looks have ruled out fades and a detection's survivors stand out.
+  for (const ParticleView& p : state.particles) {
+    if (!(p.weight > 0.0f)) continue;
+    const float alpha = std::clamp(0.2f + 0.45f * p.weight, 0.2f, 0.95f);
+    scene.Add(Marker{ToPixel(mapping, p.position), style.particle_size, MarkerShape::kCircle,
+                     style.particle.WithAlpha(alpha * style.particle.a)});
   }
   for (const VehicleView& v : state.vehicles) {
     if (v.planned.size() > 1) {
@@ -99,6 +107,10 @@ void AppendMapContents(Scene& scene, const FrameState& state, const Mapping& map
     scene.Add(Marker{ToPixel(mapping, p), style.event_size, MarkerShape::kDiamond, style.detection,
                      style.target_outline, 1.0f});
   }
+  for (const Eigen::Vector2d& p : state.false_alarms) {
+    scene.Add(Marker{ToPixel(mapping, p), style.event_size, MarkerShape::kTriangle,
+                     style.false_alarm, style.target_outline, 1.0f});
+  }
   for (const VehicleView& v : state.vehicles) {
     scene.Add(Disk{ToPixel(mapping, v.position), style.vehicle_radius, style.vehicle});
     if (v.highlighted) {
@@ -135,6 +147,8 @@ constexpr LegendEntry kEntries[] = {
     {6, "detection"},
     {7, "contact"},
     {8, "sensor of controls.png"},
+    {9, "false alarm"},
+    {10, "belief particles"},
 };
 
 std::vector<LegendEntry> EntriesFor(const LegendOptions& options) {
@@ -142,6 +156,8 @@ std::vector<LegendEntry> EntriesFor(const LegendOptions& options) {
   for (const LegendEntry& e : kEntries) {
     if (e.kind == 3 && !options.planned_paths) continue;
     if (e.kind == 8 && !options.highlight) continue;
+    if (e.kind == 9 && !options.false_alarms) continue;
+    if (e.kind == 10 && !options.beliefs) continue;
     out.push_back(e);
   }
   return out;
@@ -181,6 +197,18 @@ void AppendSymbol(Scene& scene, int kind, Point c, float w, const MapStyle& s) {
       break;
     case 7:
       scene.Add(Marker{c, s.event_size, MarkerShape::kCross, s.contact, {}, s.event_size * 0.22f});
+      break;
+    case 9:
+      scene.Add(
+          Marker{c, s.event_size, MarkerShape::kTriangle, s.false_alarm, s.target_outline, 1.0f});
+      break;
+    case 10:
+      for (int d = -1; d <= 1; ++d) {
+        scene.Add(Marker{{c.x + d * s.particle_size * 2.2f, c.y + (d == 0 ? -1.5f : 1.5f)},
+                         s.particle_size,
+                         MarkerShape::kCircle,
+                         s.particle.WithAlpha(0.8f)});
+      }
       break;
     default:
       scene.Add(Disk{c, s.vehicle_radius, s.vehicle});

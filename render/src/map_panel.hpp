@@ -17,6 +17,8 @@ void AppendMapContents(Scene& scene, const FrameState& state, const Mapping& map
 struct LegendOptions {
   bool planned_paths = true;
   bool highlight = false;  // the "sensor of controls.png" entry
+  bool false_alarms = false;
+  bool beliefs = false;
   int columns = 1;
 };
 

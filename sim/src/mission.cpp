@@ -16,7 +16,7 @@ MissionRecord RunMission(const Scenario& scenario, Planner& planner, std::uint64
   record.seed = seed;
 
   std::vector<TargetTrack> tracks;
-  const int num_targets = options.num_targets > 0 ? options.num_targets : scenario.NumTargets();
+  const int num_targets = options.num_targets.value_or(scenario.NumTargets());
   for (int m = 0; m < num_targets; ++m) {
     std::mt19937_64 rng = MakeStream(seed, kStreamTargetTrack, static_cast<std::uint64_t>(m));
     tracks.push_back(SampleTrack(scenario.TargetModelOf(m), rng));

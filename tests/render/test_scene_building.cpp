@@ -83,6 +83,56 @@ TEST_CASE("frame scene: one disk per vehicle, coloured by detection", "[render][
   CHECK(texts == 1);  // the title names scenario, planner and time
 }
 
+TEST_CASE("frame state and scene: belief particles and false alarms", "[render][state][belief]") {
+  sim::Scenario scenario = testing::SmallScenario();
+  scenario.sensors[0].false_alarm_rate = 0.1;
+  sim::MissionRecord record = testing::SmallRecord();
+  // A false alarm of sensor 0 at step 2; belief snapshots at steps 0 and 2 (two particles,
+  // the second twice the average weight at step 2).
+  record.detections.insert(record.detections.begin() + 1,
+                           {2, 0.5, 0, sim::DetectionEvent::kFalseAlarm, {12.0, 14.0}});
+  const auto particle = [](double x, double w) {
+    sim::Particle p;
+    p.position = {x, 30.0};
+    p.weight = w;
+    return p;
+  };
+  record.beliefs = {{0, 0.0, {{particle(40.0, 0.5), particle(60.0, 0.5)}}},
+                    {2, 0.5, {{particle(45.0, 0.0), particle(55.0, 1.0)}}}};
+  const FrameState s = MakeFrameState(scenario, record, 3);
+  CHECK(s.detections_so_far == 3);  // false alarms apart
+  REQUIRE(s.false_alarms.size() == 1);
+  CHECK(s.false_alarms[0] == Eigen::Vector2d(12.0, 14.0));
+  CHECK(s.false_alarm);
+  CHECK(s.beliefs);
+  REQUIRE(s.particles.size() == 2);  // the snapshot of step 2, the latest at or before 3
+  CHECK(s.particles[1].position == Eigen::Vector2d(55.0, 30.0));
+  CHECK(s.particles[1].weight == 2.0f);
+  CHECK(MakeFrameState(scenario, record, 1).particles[0].weight == 1.0f);
+
+  const Scene scene = BuildFrameScene(s, 640, 360);
+  const Mapping map = ComputeFrameLayout(640, 360, scenario.region).map;
+  const MapStyle style;
+  int particles = 0, alarms = 0, legend_entries = 0;
+  for (const Item& item : scene.items) {
+    if (const auto* m = std::get_if<Marker>(&item)) {
+      const bool on_map = map.pixels().Contains(m->center);
+      if (m->shape == MarkerShape::kCircle && m->fill.r == style.particle.r && on_map) {
+        ++particles;  // the zero-weight particle is not drawn
+        const Point p = map.ToPixel(55.0, 30.0);
+        CHECK(m->center.x == Approx(p.x));
+      }
+      if (m->shape == MarkerShape::kTriangle && on_map) ++alarms;
+    }
+    if (const auto* t = std::get_if<Text>(&item)) {
+      legend_entries += t->text == "false alarm" || t->text == "belief particles";
+    }
+  }
+  CHECK(particles == 1);
+  CHECK(alarms == 1);
+  CHECK(legend_entries == 2);
+}
+
 TEST_CASE("frame layout keeps the region's aspect ratio", "[render][scene]") {
   const sim::Region region{0, 600, -150, 300};
   const FrameLayout layout = ComputeFrameLayout(1280, 720, region);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "support/scripted_planner.hpp"
+#include "support/workload.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/world.hpp"
@@ -75,7 +76,7 @@ TEST_CASE("sensor model: detections with probability pd, from draws fixed per (t
   sim::Scenario s = SmallScenario(2);
   s.sensors[0].detection_probability = 0.3;
   s.sensors[1].detection_probability = 0.8;
-  const int seeds = 8;  // 800 steps per sensor
+  const int seeds = testing::FullOrSlice(8, 2);  // 100 steps per sensor each
   int hits[2] = {0, 0};
   for (int seed = 1; seed <= seeds; ++seed) {
     const auto events = Fly(s, seed);
@@ -106,7 +107,7 @@ TEST_CASE("sensor model: Poisson false alarms, uniform in the FoV, reported as l
   sim::Scenario s = SmallScenario(2);
   s.sensors[0].detection_probability = 0.0;  // only false alarms from sensor 0
   s.sensors[0].false_alarm_rate = 0.4;
-  const int seeds = 10;
+  const int seeds = testing::FullOrSlice(10, 3);
   int count = 0;
   double mean_r2 = 0.0;
   int steps_with_report = 0;

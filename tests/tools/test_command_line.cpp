@@ -35,8 +35,8 @@ TEST_CASE("command line: a subcommand parses into its options struct", "[command
   CHECK(run->overrides.params == std::vector<std::string>{"a=1", "b=2"});
   CHECK(run->video.video == "v.mp4");
   CHECK(run->video.size == "640x360");
-  CHECK(run->video.force);  // --force covers the video outputs too
-  CHECK(run->targets == 1);
+  CHECK(run->video.force);   // --force covers the video outputs too
+  CHECK(run->targets == 0);  // the scenario's targets
 
   const ParsedCommandLine mc = Parse({"montecarlo", "s.yaml", "--planners", "grid"});
   REQUIRE(mc.command);

@@ -43,6 +43,14 @@ FastCoverage::FastCoverage(const CoverageModel& model, std::vector<double> times
   data_ = std::move(data);
 }
 
+namespace {
+
+bool SameGrid(const GridGeometry& a, const GridGeometry& b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.cell == b.cell && a.nx == b.nx && a.ny == b.ny;
+}
+
+}  // namespace
+
 FastCoverage FastCoverage::FromDensities(const GridGeometry& grid, std::vector<double> times,
                                          std::vector<DensityGrid> densities, double pd_bound,
                                          int threads) {
@@ -54,8 +62,7 @@ FastCoverage FastCoverage::FromDensities(const GridGeometry& grid, std::vector<d
     throw std::invalid_argument("FastCoverage::FromDensities: pd_bound must be positive");
   }
   for (const DensityGrid& d : densities) {
-    if (d.grid.x0 != grid.x0 || d.grid.y0 != grid.y0 || d.grid.cell != grid.cell ||
-        d.grid.nx != grid.nx || d.grid.ny != grid.ny ||
+    if (!SameGrid(d.grid, grid) ||
         d.values.size() != static_cast<std::size_t>(d.nx) * static_cast<std::size_t>(d.ny)) {
       throw std::invalid_argument("FastCoverage::FromDensities: a density is on another grid");
     }
@@ -94,9 +101,7 @@ FastCoverage FastCoverage::Sum(const std::vector<FastCoverage>& parts,
   data->pd_bound = 0.0;
   for (std::size_t g = 0; g < parts.size(); ++g) {
     const Data& p = *parts[g].data_;
-    if (p.times != first.times || p.grid.x0 != first.grid.x0 || p.grid.y0 != first.grid.y0 ||
-        p.grid.cell != first.grid.cell || p.grid.nx != first.grid.nx ||
-        p.grid.ny != first.grid.ny) {
+    if (p.times != first.times || !SameGrid(p.grid, first.grid)) {
       throw std::invalid_argument("FastCoverage::Sum: the parts need the same grid and times");
     }
     if (!(weights[g] >= 0.0) || !std::isfinite(weights[g])) {

@@ -26,6 +26,12 @@ struct TargetView {
   std::vector<Eigen::Vector2d> track;  // positions so far, oldest first, ending here
 };
 
+// One particle of a target's belief; weight is relative to the belief's average (1 / N).
+struct ParticleView {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  float weight = 1.0f;
+};
+
 struct FrameState {
   std::string scenario;
   std::string planner;
@@ -35,9 +41,15 @@ struct FrameState {
   std::optional<DensityGrid> density;  // the target position's pdf at `time`
   std::vector<VehicleView> vehicles;
   std::vector<TargetView> targets;
-  std::vector<Eigen::Vector2d> detections;  // target positions at detection events so far
-  std::vector<Eigen::Vector2d> contacts;    // vehicle positions at contact events so far
-  int detections_so_far = 0;
+  std::vector<Eigen::Vector2d> detections;    // target positions at detection events so far
+  std::vector<Eigen::Vector2d> false_alarms;  // false detections so far, where they were
+  std::vector<Eigen::Vector2d> contacts;      // vehicle positions at contact events so far
+  int detections_so_far = 0;                  // true ones
+  // The targets' beliefs at the latest recorded snapshot at or before `step`, all targets'
+  // particles together (MissionRecord::beliefs; empty when none was kept).
+  std::vector<ParticleView> particles;
+  bool beliefs = false;      // the record has belief snapshots (the legend shows them)
+  bool false_alarm = false;  // some sensor has a false-alarm rate (the legend shows them)
 };
 
 // What a record does not hold: the planner's intended paths (Planner::PlannedPath after the

@@ -24,6 +24,8 @@ struct MapStyle {
   Rgba target_outline = Hex(0x000000, 0.85f);
   Rgba target_track = Hex(0xffffff, 0.80f);
   Rgba detection = Hex(0x76ff03);
+  Rgba false_alarm = Hex(0xff4081);
+  Rgba particle = Hex(0xffd54f);  // a belief particle of average weight; alpha grows with it
   Rgba contact = Hex(0xff9100);
   Rgba highlight = Hex(0xff1744);
 
@@ -37,6 +39,7 @@ struct MapStyle {
   float target_size = 13.0f;
   float target_track_width = 1.6f;
   float event_size = 8.0f;
+  float particle_size = 3.2f;
   float highlight_width = 2.0f;
   float title_size = 22.0f;
   float subtitle_size = 15.0f;

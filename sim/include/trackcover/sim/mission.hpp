@@ -17,8 +17,9 @@
 namespace trackcover::sim {
 
 struct MissionOptions {
-  // Tracks flown; 0: the scenario's targets (NumTargets). Track m follows TargetModelOf(m).
-  int num_targets = 0;
+  // Tracks flown (0: none, a planning-only flight); absent: the scenario's targets
+  // (NumTargets). Track m follows TargetModelOf(m).
+  std::optional<int> num_targets;
   // Keep a belief per target even when the planner does not use one (rendering), and record
   // its particles every `belief_stride` steps (0: never) in MissionRecord::beliefs.
   bool beliefs = false;

@@ -88,6 +88,10 @@ inline constexpr double kMaxBeliefBytes = kMemoryBytes / 4;
 // Particle-look evaluations of one mission's beliefs, particles x targets x sensors x steps
 // (each look tests every particle of every target; ~2 ns each here): 10^11 is a few minutes.
 inline constexpr double kMaxBeliefWork = 1e11;
+// Bytes of the belief snapshots a rendered mission records (MissionRecord::beliefs): beyond
+// it `run --video` records them every few steps instead of every step (paper_fig5 at 2000
+// particles: 48 MB for all 500 steps).
+inline constexpr double kMaxBeliefSnapshotBytes = 512.0 * 1024 * 1024;
 // Expected false detections per sensor and step (sensors[g].false_alarm_rate): at 10 a sensor
 // reports on all but e^-10 of its steps, so its looks say nothing, and each false alarm is an
 // event in the mission record (n K rate of them).

@@ -322,6 +322,24 @@ double EstimateCoverageFieldBytes(const Scenario& scenario, int num_times, doubl
   return num_times * (kMarginalOverheadBytes + 4.0 * sum / samples);
 }
 
+namespace {
+
+// The particles of `num_targets` beliefs against limits::kMaxBeliefBytes.
+void CheckBeliefBytes(const Scenario& scenario, double num_targets) {
+  const double bytes = static_cast<double>(scenario.belief.particles) * num_targets *
+                       limits::kBeliefBytesPerParticle;
+  if (!(bytes <= limits::kMaxBeliefBytes)) {
+    const bool given = scenario.locations.count("belief.particles") > 0;
+    Refuse(scenario, given ? "belief.particles" : "targets",
+           DescribeCount(scenario.belief.particles) + " particles x " + DescribeCount(num_targets) +
+               " targets need about " + DescribeBytes(bytes) +
+               " for the beliefs, more than the limit of " +
+               DescribeBytes(limits::kMaxBeliefBytes) + ": use fewer particles or targets");
+  }
+}
+
+}  // namespace
+
 void CheckScenarioResources(const Scenario& scenario) {
   const double n = scenario.NumSensors();
   if (n > limits::kMaxSensors) {
@@ -407,16 +425,7 @@ void CheckScenarioResources(const Scenario& scenario) {
                " (hours of simulation): use a longer time_step, fewer vehicles, or larger hulls "
                "(a sub-step moves a hull at most its diameter)");
   }
-  const double particle_bytes = static_cast<double>(scenario.belief.particles) *
-                                scenario.NumTargets() * limits::kBeliefBytesPerParticle;
-  if (!(particle_bytes <= limits::kMaxBeliefBytes)) {
-    const bool given = scenario.locations.count("belief.particles") > 0;
-    Refuse(scenario, given ? "belief.particles" : "targets",
-           DescribeCount(scenario.belief.particles) + " particles x " +
-               std::to_string(scenario.NumTargets()) + " targets need about " +
-               DescribeBytes(particle_bytes) + " for the beliefs, more than the limit of " +
-               DescribeBytes(limits::kMaxBeliefBytes) + ": use fewer particles or targets");
-  }
+  CheckBeliefBytes(scenario, scenario.NumTargets());
   if (!(r.mission_bytes + r.belief_bytes <= limits::kMemoryBytes)) {
     Refuse(scenario, "time_step",
            "a mission record of " + std::to_string(scenario.NumSteps()) + " steps x " +
@@ -426,7 +435,8 @@ void CheckScenarioResources(const Scenario& scenario) {
   }
 }
 
-void CheckBeliefWork(const Scenario& scenario, double num_targets) {
+void CheckBeliefResources(const Scenario& scenario, double num_targets) {
+  CheckBeliefBytes(scenario, num_targets);
   const double work = static_cast<double>(scenario.belief.particles) * num_targets *
                       scenario.NumSensors() * scenario.NumSteps();
   if (!(work <= limits::kMaxBeliefWork)) {

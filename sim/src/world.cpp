@@ -45,7 +45,7 @@ World::World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_
         random_detections_ || sensor.detection_probability < 1.0 || sensor.false_alarm_rate > 0.0;
   }
   if (options.beliefs) {
-    CheckBeliefWork(scenario_, static_cast<double>(targets_.size()));
+    CheckBeliefResources(scenario_, static_cast<double>(targets_.size()));
     state_.beliefs.reserve(targets_.size());
     for (std::size_t m = 0; m < targets_.size(); ++m) {
       state_.beliefs.emplace_back(scenario.TargetModelOf(static_cast<int>(m)), scenario.belief,

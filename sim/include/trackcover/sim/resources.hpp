@@ -165,9 +165,9 @@ ResourceEstimate EstimateResources(const Scenario& scenario, double num_targets 
 // passes a limit: sensors, world work, belief grid, kernels, one mission's record.
 void CheckScenarioResources(const Scenario& scenario);
 
-// Throws ScenarioError (at belief.particles, or sensors) when a mission that keeps a belief of
-// each of `num_targets` targets would pass limits::kMaxBeliefWork.
-void CheckBeliefWork(const Scenario& scenario, double num_targets);
+// Throws ScenarioError (at belief.particles, or targets / sensors) when a mission that keeps a
+// belief of each of `num_targets` targets would pass limits::kMaxBeliefBytes or kMaxBeliefWork.
+void CheckBeliefResources(const Scenario& scenario, double num_targets);
 
 // Throws ScenarioError (at time_step, or coverage.cell_size) when FastCoverage at `num_times`
 // uniform times on `threads` workers (0: all cores) would pass the memory or the work limit, or

@@ -47,8 +47,10 @@ Rect MarginalBuilder::Compute(double t) {
 }
 
 Box<float> SharpenedForDisk(const Box<double>& values, const Rect& r, double flush_relative) {
-  Box<float> out = Box<float>::Zeros(r.x0 - 1, r.y0 - 1, r.x1 - r.x0 + 2, r.y1 - r.y0 + 2);
   if (r.x1 <= r.x0 || r.y1 <= r.y0) return Box<float>{};
+  // Every entry is written below: no zero fill first (a pass over fresh pages).
+  Box<float> out;
+  out.Reshape(r.x0 - 1, r.y0 - 1, r.x1 - r.x0 + 2, r.y1 - r.y0 + 2);
   // f restricted to r: zero outside it.
   auto f = [&](int ix, int iy) {
     return ix >= r.x0 && ix < r.x1 && iy >= r.y0 && iy < r.y1 ? values.At(ix, iy) : 0.0;

@@ -57,6 +57,14 @@ double WeightedMean(const sim::TargetBelief& b, double (*f)(const sim::Particle&
   return s;
 }
 
+// Table I's prior on 1 m cells over `region` plus 20 m: the exact P_d the beliefs are held to.
+sim::CoverageModel PaperPrior(const sim::Region& region) {
+  sim::CoverageSettings settings;
+  settings.cell_size = 1.0;
+  settings.margin = 20.0;
+  return sim::CoverageModel::Build(testing::PaperTableOneModel(), region, settings);
+}
+
 // The standard error of a weighted particle average of a quantity with variance `var`.
 double StandardError(const sim::TargetBelief& b, double var) {
   return std::sqrt(var / b.EffectiveSampleSize());
@@ -126,11 +134,7 @@ TEST_CASE("belief: Bayes' rule on the ring matches the closed-form posterior", "
 TEST_CASE("belief: after an empty look, other disks hold P_d / (1 - P_d(looked))", "[belief]") {
   // Table I's model at t = 6 s; ExactPd is the exact prior P_d, independent of the particles.
   const sim::TargetModel model = testing::PaperTableOneModel();
-  sim::CoverageSettings settings;
-  settings.cell_size = 1.0;
-  settings.margin = 20.0;
-  const sim::CoverageModel prior =
-      sim::CoverageModel::Build(model, sim::Region{0.0, 150.0, 60.0, 200.0}, settings);
+  const sim::CoverageModel prior = PaperPrior(sim::Region{0.0, 150.0, 60.0, 200.0});
   const double t = 6.0;
   // Near the mean at t (x ~ 20 + 14.5 t cos(-pi/4), y ~ 180 + 14.5 t sin(-pi/4)).
   const Eigen::Vector2d mean(20.0 + 61.5, 180.0 - 61.5);
@@ -277,11 +281,7 @@ TEST_CASE("belief: the same seed gives the same particles and predictive, whatev
 
 TEST_CASE("belief: the predictive of an un-updated belief is the prior's P_d", "[belief]") {
   const sim::TargetModel model = testing::PaperTableOneModel();
-  sim::CoverageSettings settings;
-  settings.cell_size = 1.0;
-  settings.margin = 20.0;
-  const sim::CoverageModel prior =
-      sim::CoverageModel::Build(model, sim::Region{0.0, 400.0, -50.0, 250.0}, settings);
+  const sim::CoverageModel prior = PaperPrior(sim::Region{0.0, 400.0, -50.0, 250.0});
   const std::vector<double> times = {0.0, 4.0, 13.0, 27.0};
   const sim::FastCoverage fast(prior, times);
   const int n = testing::FullOrSlice(40000, 8000);

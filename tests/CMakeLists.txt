@@ -14,6 +14,7 @@ add_executable(test_sim
   sim/test_temporaries.cpp
   sim/test_target_belief.cpp
   sim/test_sensor_model.cpp
+  sim/test_belief_regularisation.cpp
 )
 target_link_libraries(test_sim PRIVATE trackcover::sim Catch2::Catch2WithMain trackcover_warnings)
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

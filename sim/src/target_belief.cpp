@@ -2,6 +2,7 @@
 #include "trackcover/sim/target_belief.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -158,6 +159,47 @@ void TargetBelief::Resample() {
   }
   particles_.swap(scratch_);
   ++resamplings_;
+  Regularise();
+}
+
+namespace {
+
+// Copies of one particle share its heading and speed, and within an interval nothing parts
+// them: a few detections in a row leave a handful of velocities, none the target's, and later
+// looks find no particle where the target is (impossible updates: the belief is lost for the
+// rest of the interval; docs/closed-loop.md, "The belief"). So after resampling each heading
+// and speed moves by a Gaussian kernel of this many standard deviations of the resampled
+// set's, reflected into the interval's support (regularised resampling). Positions stay:
+// what the looks ruled out stays ruled out. Measured on paper_fig5's closed loop.
+constexpr double kVelocityKernel = 0.6;
+
+double Reflected(double x, const ScalarDistribution& support) {
+  if (x < support.low) x = 2.0 * support.low - x;
+  if (x > support.high) x = 2.0 * support.high - x;
+  return std::clamp(x, support.low, support.high);
+}
+
+}  // namespace
+
+void TargetBelief::Regularise() {
+  const ManeuverInterval& in = model_.intervals[model_.IntervalAt(time_)];
+  const double n = static_cast<double>(particles_.size());
+  double heading_mean = 0.0, speed_mean = 0.0;
+  for (const Particle& p : particles_) heading_mean += p.heading / n, speed_mean += p.speed / n;
+  double heading_var = 0.0, speed_var = 0.0;
+  for (const Particle& p : particles_) {
+    heading_var += (p.heading - heading_mean) * (p.heading - heading_mean) / n;
+    speed_var += (p.speed - speed_mean) * (p.speed - speed_mean) / n;
+  }
+  const double heading_kernel = kVelocityKernel * std::sqrt(heading_var);
+  const double speed_kernel = kVelocityKernel * std::sqrt(speed_var);
+  // Two draws per particle in particle order, whatever the kernels (fixed draws per step).
+  for (Particle& p : particles_) {
+    const double dh = heading_kernel * StandardNormal(rng_);
+    const double dv = speed_kernel * StandardNormal(rng_);
+    p.heading = Reflected(p.heading + dh, in.heading);
+    p.speed = Reflected(p.speed + dv, in.speed);
+  }
 }
 
 void UpdateBeliefs(std::span<TargetBelief> beliefs, std::span<const Look> looks) {

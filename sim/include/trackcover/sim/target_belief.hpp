@@ -71,6 +71,7 @@ class TargetBelief {
 
  private:
   void Resample();
+  void Regularise();  // after resampling: headings and speeds parted (target_belief.cpp)
 
   TargetModel model_;
   BeliefSettings settings_;

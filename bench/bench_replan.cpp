@@ -62,7 +62,7 @@ struct Flight {
 sim::TargetTrack Track(const sim::Scenario& scenario, int track) {
   std::mt19937_64 rng =
       sim::MakeStream(scenario.seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(track));
-  return sim::SampleTrack(scenario.target, rng);
+  return sim::SampleTrack(scenario.TargetModelOf(track), rng);
 }
 
 // The first step whose looks see the track, or -1.
@@ -83,8 +83,9 @@ int FirstDetection(const sim::Scenario& scenario, const Flight& flight, int trac
 std::vector<sim::TargetBelief> BeliefAt(const sim::Scenario& scenario, const Flight& flight,
                                         int track, int step) {
   const sim::TargetTrack target = Track(scenario, track);
-  std::vector<sim::TargetBelief> beliefs = {sim::TargetBelief(
-      scenario.target, sim::BeliefSettings{}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
+  std::vector<sim::TargetBelief> beliefs = {
+      sim::TargetBelief(scenario.targets[0].model, scenario.belief,
+                        sim::MakeStream(scenario.seed, sim::kStreamBelief))};
   for (int k = 1; k <= step; ++k) {
     const double t = scenario.TimeAt(k);
     beliefs.front().PredictTo(t);

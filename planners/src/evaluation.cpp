@@ -35,7 +35,9 @@ FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
                   const sim::Scenario& condition) {
   using Clock = std::chrono::steady_clock;
   const std::vector<Eigen::Vector2d> starts = sim::InitialPositions(condition, condition.seed);
-  sim::World world(condition, starts, {});
+  sim::WorldOptions options;
+  options.beliefs = planner.UsesBelief();
+  sim::World world(condition, starts, {}, options);
   FlownPlan flown;
   const auto plan_start = Clock::now();
   planner.Setup(condition, world.state().vehicle_states);

@@ -45,9 +45,12 @@ World::World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_
         random_detections_ || sensor.detection_probability < 1.0 || sensor.false_alarm_rate > 0.0;
   }
   if (options.beliefs) {
-    CheckBeliefWork(scenario_, static_cast<double>(targets_.size()));
-    state_.beliefs.reserve(targets_.size());
-    for (std::size_t m = 0; m < targets_.size(); ++m) {
+    // A planning-only flight (no track) keeps the scenario's targets' beliefs, which learn
+    // from looks that never see them: a closed-loop planner flown without a target.
+    const std::size_t believed = targets_.empty() ? scenario.NumTargets() : targets_.size();
+    CheckBeliefWork(scenario_, static_cast<double>(believed));
+    state_.beliefs.reserve(believed);
+    for (std::size_t m = 0; m < believed; ++m) {
       state_.beliefs.emplace_back(scenario.TargetModelOf(static_cast<int>(m)), scenario.belief,
                                   MakeStream(seed_, kStreamBelief, m));
     }

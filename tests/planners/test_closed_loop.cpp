@@ -3,12 +3,14 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "closed_loop/replan_schedule.hpp"
 #include "planner_test_support.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/target_belief.hpp"
 
@@ -153,7 +155,7 @@ sim::Scenario EmptiedRegionScenario() {
 // 4 m lattice with 5 m radii cover that half plane's mass).
 std::vector<sim::TargetBelief> LeftHalfEmptied(const sim::Scenario& s, double t) {
   std::vector<sim::TargetBelief> beliefs = {
-      sim::TargetBelief(s.target, {}, sim::MakeStream(s.seed, sim::kStreamBelief))};
+      sim::TargetBelief(s.targets[0].model, {}, sim::MakeStream(s.seed, sim::kStreamBelief))};
   beliefs.front().PredictTo(t);
   std::vector<sim::Look> looks;
   for (double x = 76.0; x <= 100.0; x += 4.0) {
@@ -222,10 +224,10 @@ sim::Scenario FanScenario() {
   s.region = {0.0, 100.0, 0.0, 100.0};
   s.tf = 6.0;
   s.seed = 5;
-  s.target.initial_mean = {20.0, 50.0};
-  s.target.initial_covariance = 9.0 * Eigen::Matrix2d::Identity();  // 1 m belief cells
-  s.target.intervals.front().end = 6.0;
-  s.target.intervals.front().heading = sim::ScalarDistribution::Uniform(-0.6, 0.6);
+  s.targets[0].model.initial_mean = {20.0, 50.0};
+  s.targets[0].model.initial_covariance = 9.0 * Eigen::Matrix2d::Identity();  // 1 m belief cells
+  s.targets[0].model.intervals.front().end = 6.0;
+  s.targets[0].model.intervals.front().heading = sim::ScalarDistribution::Uniform(-0.6, 0.6);
   s.sensors[0].initial_position = Eigen::Vector2d(30.0, 50.0);
   return s;
 }
@@ -240,8 +242,8 @@ TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's m
   const sim::Scenario scenario = FanScenario();
   const planners::PlanningContext context(scenario);
   const int detection_step = 20;
-  std::vector<sim::TargetBelief> beliefs = {
-      sim::TargetBelief(scenario.target, {}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
+  std::vector<sim::TargetBelief> beliefs = {sim::TargetBelief(
+      scenario.targets[0].model, {}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
   beliefs.front().PredictTo(scenario.TimeAt(detection_step));
   sim::Look look;
   look.position = {20.0 + 10.0 * std::cos(0.5), 50.0 + 10.0 * std::sin(0.5)};
@@ -295,4 +297,56 @@ TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's m
   INFO("steps with a sensor within r of the belief's mean, of "
        << after << ": open loop " << within[0] << ", closed loop " << within[1]);
   CHECK(within[1] >= within[0] + after / 4);
+}
+
+namespace {
+
+std::uint64_t Fingerprint(const sim::MissionRecord& record) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const auto& row : record.vehicle_states) {
+    for (const Eigen::VectorXd& s : row) {
+      for (const double v : s) {
+        unsigned char bytes[sizeof(double)];
+        std::memcpy(bytes, &v, sizeof v);
+        for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
+      }
+    }
+  }
+  return hash;
+}
+
+}  // namespace
+
+TEST_CASE("closed-loop missions are the same whatever the thread count",
+          "[closed_loop][determinism]") {
+  sim::Scenario scenario = FanScenario();
+  scenario.tf = 4.0;
+  scenario.targets[0].model.intervals.front().end = 4.0;
+  const std::vector<std::uint64_t> seeds = {11, 12};
+  for (const std::string name : {"vim", "greedy", "potential"}) {
+    INFO(name);
+    const std::vector<sim::PlannerParam> params = {Param("loop", "closed"),
+                                                   Param("replan_period", "1")};
+    const auto fly = [&](const planners::PlanningContext& context, std::uint64_t seed) {
+      auto planner = planners::testing::MakePlanner(context, name, params);
+      return Fingerprint(sim::RunMission(scenario, *planner, seed));
+    };
+    // One thread, each mission after the other.
+    const planners::PlanningContext one(scenario, 1);
+    std::vector<std::uint64_t> sequential;
+    for (const std::uint64_t seed : seeds) sequential.push_back(fly(one, seed));
+    // The missions at once on two threads sharing a context that precomputes on two.
+    const planners::PlanningContext two(scenario, 2);
+    std::vector<std::uint64_t> parallel(seeds.size());
+    {
+      std::vector<std::jthread> workers;
+      for (std::size_t m = 0; m < seeds.size(); ++m) {
+        workers.emplace_back([&, m] { parallel[m] = fly(two, seeds[m]); });
+      }
+    }
+    CHECK(parallel == sequential);
+    // Two different flights (the seed draws the track and the belief's particles), so the
+    // comparison is not of one flight with itself.
+    CHECK(sequential[0] != sequential[1]);
+  }
 }

@@ -25,8 +25,13 @@ struct FlownPlan {
 };
 
 // Sets up `planner` for `condition` (the context's scenario with this condition's seed and
-// starts) and flies it with no target: every shipped planner ignores detections, so the
-// vehicles' motion does not depend on the target. J uses context.WorldStepCoverage().
+// starts) and flies it with no target: the open-loop evaluation. Planners with loop=open
+// (every planner by default, and grid, random and direct always) ignore what the sensors see,
+// so their motion does not depend on the target and this flight is theirs for every track.
+// vim, greedy and potential with loop=closed react to the looks (docs/closed-loop.md): here
+// they fly the mission in which no look ever sees a target (the world keeps the scenario's
+// targets' beliefs, UsesBelief); with a target their flight differs by track (sim::RunMission).
+// J uses context.WorldStepCoverage().
 FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
                   const sim::Scenario& condition);
 

@@ -46,7 +46,8 @@ struct WorldState {
 class World {
  public:
   // `scenario` must outlive the world. Targets may be empty (a planning-only flight); target
-  // m's belief, if kept, is of scenario.TargetModelOf(m).
+  // m's belief, if kept, is of scenario.TargetModelOf(m) (with no target: the scenario's
+  // NumTargets() beliefs, which every look finds empty).
   World(const Scenario& scenario, std::span<const Eigen::Vector2d> initial_positions,
         std::vector<TargetTrack> targets, const WorldOptions& options = {});
   ~World();

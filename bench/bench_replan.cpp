@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
 #include "trackcover/sim/target_belief.hpp"
+#include "trackcover/sim/world.hpp"
 
 using namespace trackcover;
 
@@ -51,6 +53,7 @@ struct Mission {
   planners::ParamValues values;  // vim's, loop = closed, defaults otherwise
   int plan_steps = 0;
   std::vector<Moment> moments;
+  int track = 0;  // the detected track of the "detection" moment
 };
 
 // Open-loop vim's flight of seed 1, which the moments' beliefs look from.
@@ -145,6 +148,7 @@ const Mission& PaperMission() {
     m.moments.push_back(MakeMoment(m, flight, "early", *unseen_track, 50));
     m.moments.push_back(MakeMoment(m, flight, "late", *unseen_track, 400));
     m.moments.push_back(MakeMoment(m, flight, "detection", *seen_track, on_grid(*seen_step)));
+    m.track = *seen_track;
     m.moments.push_back(MakeMoment(m, flight, "empty_looks", *unseen_track, 250));
     return m;
   }();
@@ -194,6 +198,45 @@ void BM_Problem(benchmark::State& state, int moment_index, double cell, int hold
   }
 }
 
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Every re-plan of one closed-loop mission (the detection moment's track, in the world with
+// its beliefs and contacts): the median and the largest CPU time, and how many there were.
+void BM_MissionReplans(benchmark::State& state) {
+  const Mission& m = PaperMission();
+  const sim::Scenario& s = m.scenario;
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::PlannerEntry& vim = *registry.Find("vim");
+  const planners::PlanningContext context(s);
+  std::vector<double> replans;
+  for (auto _ : state) {
+    const auto planner = vim.make(context, m.values);
+    std::mt19937_64 rng =
+        sim::MakeStream(s.seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m.track));
+    const std::vector<Eigen::Vector2d> starts = sim::InitialPositions(s, s.seed);
+    sim::WorldOptions options;
+    options.beliefs = true;
+    sim::World world(s, starts, {sim::SampleTrack(s.TargetModelOf(m.track), rng)}, options);
+    planner->Setup(s, world.state().vehicle_states);
+    replans.clear();
+    while (!world.Done()) {
+      const double start = ThreadSeconds();
+      world.Step(*planner);
+      // A step without a re-plan costs microseconds (the tracker's control and the belief).
+      const double seconds = ThreadSeconds() - start;
+      if (seconds > 2e-3) replans.push_back(seconds);
+    }
+  }
+  std::sort(replans.begin(), replans.end());
+  state.counters["replans"] = static_cast<double>(replans.size());
+  state.counters["median_ms"] = replans.empty() ? 0.0 : 1e3 * replans[replans.size() / 2];
+  state.counters["max_ms"] = replans.empty() ? 0.0 : 1e3 * replans.back();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -212,6 +255,9 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
     }
   }
+  benchmark::RegisterBenchmark("BM_MissionReplans", BM_MissionReplans)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

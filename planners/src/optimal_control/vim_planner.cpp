@@ -1,5 +1,7 @@
 #include "optimal_control/vim_planner.hpp"
 
+#include <algorithm>
+
 #include "closed_loop/predictive.hpp"
 
 #include "optimal_control/optimal_control_planner.hpp"
@@ -8,10 +10,13 @@
 namespace trackcover::planners {
 namespace {
 
-// Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a control held
-// for two planner intervals (1 s there), and a first round of 100 iterations.
-constexpr int kReplanHold = 2;
-constexpr int kReplanIterations = 100;
+// Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a re-plan
+// keeps the planner grid (a control per planner interval), and runs a first round of 40
+// iterations and at most five more of 15.
+constexpr int kReplanHold = 1;
+constexpr int kReplanIterations = 40;
+constexpr int kReplanRounds = 6;
+constexpr int kReplanRoundIterations = 15;
 
 PlanOptimiser VimOptimiser(const VimSettings& settings) {
   return [settings](const ControlProblem& problem, ControlPlan initial) {
@@ -46,8 +51,15 @@ VimSettings ReadVimSettings(const ParamValues& values) {
 }  // namespace
 
 BeliefReplan VimBeliefReplan(const ParamValues& values) {
+  // A re-plan starts from the current plan, already separated: the same coverage-first run cut
+  // to a budget, replan_iterations in its first round, kReplanRounds in all, and no restart
+  // (which doubled the cost for no more time in view on paper_fig5; docs/closed-loop.md,
+  // "Defaults").
   VimSettings settings = ReadVimSettings(values);
   settings.max_iterations = values.Int("replan_iterations");
+  settings.round_iterations = std::min(settings.round_iterations, kReplanRoundIterations);
+  settings.max_rounds = std::min(settings.max_rounds, kReplanRounds);
+  settings.restart_rho = 0.0;
   BeliefReplan replan;
   replan.cell = values.Double("predictive_cell");
   replan.hold = values.Int("replan_hold");
@@ -164,7 +176,8 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
                           1e6,
                           {},
                           "closed loop: a re-plan holds each control this many planner intervals "
-                          "(fewer predictive times and a smaller problem)"});
+                          "(more: fewer predictive times and a smaller problem, started from the "
+                          "current plan's means over the held intervals)"});
   entry.params.push_back({"replan_iterations",
                           ParamType::kInt,
                           std::to_string(kReplanIterations),

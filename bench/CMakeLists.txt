@@ -42,3 +42,13 @@ target_link_libraries(bench_baseline_table PRIVATE trackcover::planners trackcov
 target_include_directories(bench_baseline_table PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_baseline_table PRIVATE
                            TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a timing benchmark of Google's kind: the direct comparison's tables and figure (the paper's
+# VIM against the default and the baselines; CPU per iteration against n and K with fitted
+# slopes; J against CPU time), docs/benchmarks.md, "The paper's VIM and the direct methods".
+# White-box: planners/src.
+#   build/bin/bench_direct paper | growth | figure DIR
+add_executable(bench_direct bench_direct.cpp)
+target_link_libraries(bench_direct PRIVATE trackcover::planners trackcover::sim trackcover_warnings)
+target_include_directories(bench_direct PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_compile_definitions(bench_direct PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

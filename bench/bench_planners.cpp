@@ -7,29 +7,20 @@
 
 #include <string>
 
+#include "paper_scenario.hpp"
 #include "trackcover/eval/montecarlo.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
-#include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
 
 namespace {
 
-sim::Scenario PaperScenario(int n) {
-  sim::Scenario s =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
-  const sim::SensorSpec sensor = s.sensors.front();
-  s.sensors.clear();
-  for (int i = 0; i < n; ++i) s.sensors.push_back(sensor);
-  return s;
-}
-
 void RunPlanner(benchmark::State& state, const std::string& name, int vim_threads = 1) {
   const int n = static_cast<int>(state.range(0));
   const int steps = static_cast<int>(state.range(1));
-  const sim::Scenario base = PaperScenario(n);
+  const sim::Scenario base = bench::PaperScenario(n);
   const planners::PlanningContext context(base);
   context.UniformTimeCoverage(steps);  // precomputation outside the timing
   context.WorldStepCoverage();
@@ -51,6 +42,10 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
     state.counters["iterations"] = flown.report.iterations;
     state.counters["violation_m2"] = flown.report.max_constraint_violation;
     state.counters["converged"] = flown.report.converged ? 1 : 0;
+    // 1: the optimiser's plan ended below its start, which is flown (J is the start's); the
+    // method's own J is method_J.
+    state.counters["fallback"] = flown.report.fallback.empty() ? 0 : 1;
+    state.counters["method_J"] = flown.report.optimised_objective.value_or(flown.objective);
   }
 }
 

@@ -20,14 +20,19 @@ add_library(trackcover_planners
   src/optimal_control/optimal_control_planner.cpp
   src/optimal_control/box_quasi_newton.cpp
   src/optimal_control/vim_optimizer.cpp
+  src/optimal_control/paper_vim.cpp
   src/optimal_control/vim_planner.cpp
+  src/optimal_control/direct_rounds.cpp
   src/optimal_control/direct_nlp.cpp
+  src/optimal_control/slsqp_direct.cpp
   src/optimal_control/direct_planner.cpp
 )
 target_include_directories(trackcover_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>$<INSTALL_INTERFACE:include>
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-target_link_libraries(trackcover_planners PUBLIC trackcover::sim PRIVATE PkgConfig::IPOPT Threads::Threads
+# SQP for the direct method (slsqp_direct.hpp): Debian's libnlopt-cxx-dev.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+target_link_libraries(trackcover_planners PUBLIC trackcover::sim PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT Threads::Threads
                                                                          $<BUILD_INTERFACE:trackcover_warnings>)
 add_library(trackcover::planners ALIAS trackcover_planners)

@@ -35,6 +35,7 @@ add_executable(test_planners
   planners/test_vim.cpp
   planners/test_control_problem.cpp
   planners/test_vim_optimizer.cpp
+  planners/test_paper_vim.cpp
 )
 target_link_libraries(test_planners PRIVATE trackcover::planners trackcover::eval Catch2::Catch2WithMain
                                             trackcover_warnings)

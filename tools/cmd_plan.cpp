@@ -3,6 +3,7 @@
 // the same way, from what it flies (planners::FlyPlan), so the numbers compare.
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -66,9 +67,12 @@ void RunCommand(const PlanOptions& options) {
   sim::WriteFileAtomically(out / "pd_vs_time.csv", pd);
   sim::WriteFileAtomically(out / "plan.json", plan_json);
   made.Keep();
-  std::printf("%s: J = %.6g, %d iterations%s, plan %.3f s, precompute %.3f s -> %s\n",
-              scenario.planner.name.c_str(), flown.objective, flown.report.iterations,
-              flown.report.converged ? " (converged)" : "",
+  const std::string fallback = flown.report.fallback.empty()
+                                   ? std::string()
+                                   : " (flew its fallback, the " + flown.report.fallback + ")";
+  std::printf("%s: J = %.6g%s, %d iterations%s, plan %.3f s, precompute %.3f s -> %s\n",
+              scenario.planner.name.c_str(), flown.objective, fallback.c_str(),
+              flown.report.iterations, flown.report.converged ? " (converged)" : "",
               flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds : flown.plan_seconds,
               context.PrecomputeSeconds(), out.c_str());
 }

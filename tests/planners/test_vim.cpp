@@ -43,18 +43,23 @@ planners::FlownPlan Fly(const sim::Scenario& scenario, const std::string& planne
   return planners::FlyPlan(context, *p, with_planner);
 }
 
-}  // namespace
-
-TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
-  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
-  // The time-optimal approach: full speed along +x (12 m at 5 m/s = 2.4 s), then hold.
+// J of the time-optimal approach to the static target from (88, 100): full speed along +x
+// (12 m at 5 m/s = 2.4 s), then hold. Nothing beats it: P_d peaks at the mean.
+double TimeOptimalJ(const sim::Scenario& scenario) {
   const planners::PlanningContext context(scenario);
   const sim::FastCoverage& coverage = context.WorldStepCoverage();
   sim::NetworkPositions best(scenario.NumSteps(), std::vector<Eigen::Vector2d>(1));
   for (int k = 1; k <= scenario.NumSteps(); ++k) {
     best[k - 1][0] = {std::min(100.0, 88.0 + 0.5 * k), 100.0};
   }
-  const double j_best = coverage.Objective(best, {5.0});
+  return coverage.Objective(best, {5.0});
+}
+
+}  // namespace
+
+TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
+  const double j_best = TimeOptimalJ(scenario);
   // K = the world's 200 steps, so the time-optimal trajectory is representable: by default
   // solved on K = 100 first, then refined; and on one level.
   const std::string coarse_steps = GENERATE(as<std::string>{}, "100", "0");
@@ -80,6 +85,33 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   }
 }
 
+// The paper's iteration (eq. 26 on eq. 25, relaxed; paper_vim.hpp) on the same problem, as
+// written (nested integrals by Euler sums) and by running sums: the same iterates.
+TEST_CASE("the paper's vim reaches the known optimum of a static target", "[vim][paper]") {
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
+  const double j_best = TimeOptimalJ(scenario);
+  const auto fly = [&](const std::string& integrals, const std::string& iterations) {
+    return Fly(scenario, "vim",
+               {Param("init", "zero"), Param("steps", "200"), Param("coarse_steps", "0"),
+                Param("method", "paper"), Param("integrals", integrals),
+                Param("max_iterations", iterations)});
+  };
+  const planners::FlownPlan vim = fly("running_sums", "1000");
+  INFO("paper vim J " << vim.objective << ", time-optimal J " << j_best);
+  CHECK(vim.report.fallback.empty());
+  CHECK(vim.objective >= 0.99 * j_best);
+  CHECK(vim.objective <= j_best * (1.0 + 1e-3));
+  CHECK((vim.positions.back()[0] - Eigen::Vector2d(100.0, 100.0)).norm() < 0.5);
+  for (const auto& row : vim.controls) {
+    for (const auto& u : row) CHECK(u.cwiseAbs().maxCoeff() <= 1.0);
+  }
+  // O(K^2) per iteration: a few of them.
+  const planners::FlownPlan euler = fly("euler", "20");
+  const planners::FlownPlan running = fly("running_sums", "20");
+  CHECK(euler.controls == running.controls);
+  CHECK(euler.report.objective_history == running.report.objective_history);
+}
+
 // Two independent solvers of the same problem (issue 4: within 2%); both start from u = 0.
 // Under the sanitizers on a coarser grid: MUMPS's per-solve buffers, each mapped and poisoned by
 // ASan, grow with K.
@@ -90,10 +122,31 @@ TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
       Fly(scenario, "vim", {Param("init", "zero"), Param("steps", steps)});
   const planners::FlownPlan direct =
       Fly(scenario, "direct", {Param("init", "zero"), Param("steps", steps)});
-  INFO("vim " << vim.objective << " direct " << direct.objective);
+  // The paper's direct method, SQP (NLopt's SLSQP on the controls): dense, so on K = 10.
+  const planners::FlownPlan sqp = Fly(
+      scenario, "direct", {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp")});
+  const planners::FlownPlan vim_10 =
+      Fly(scenario, "vim", {Param("init", "zero"), Param("steps", "10")});
+  INFO("vim " << vim.objective << " direct " << direct.objective << " ("
+              << direct.report.solver_status << "); K = 10: vim " << vim_10.objective << ", SLSQP "
+              << sqp.objective << " (" << sqp.report.solver_status << ")");
   CHECK(vim.objective == Approx(direct.objective).epsilon(0.02));
+  CHECK(sqp.objective == Approx(vim_10.objective).epsilon(0.02));
   CHECK(vim.max_separation_violation <= 1e-3);
   CHECK(direct.max_separation_violation <= 1e-3);
+  CHECK(sqp.max_separation_violation <= 1e-3);
+  CHECK(sqp.report.converged);
+  CHECK(direct.report.fallback.empty());
+}
+
+TEST_CASE("direct stopped by its time budget says so", "[direct]") {
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
+  const planners::FlownPlan direct =
+      Fly(scenario, "direct",
+          {Param("init", "zero"), Param("steps", "25"), Param("max_seconds", "1e-3")});
+  INFO("status " << direct.report.solver_status);
+  CHECK_FALSE(direct.report.converged);
+  CHECK(direct.report.solver_status.find("Maximum_CpuTime_Exceeded") != std::string::npos);
 }
 
 TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[vim]") {
@@ -162,4 +215,18 @@ TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]
   const planners::FlownPlan greedy = planners::FlyPlan(context, *greedy_planner, scenario);
   INFO("vim " << vim.objective << ", greedy " << greedy.objective);
   CHECK(vim.objective >= greedy.objective);
+  // One undamped step of the paper's iteration jumps to a bang-bang plan far below the start:
+  // the start is flown, and the report says so, with the method's own J beside it.
+  const auto jump = planners::testing::MakePlanner(
+      context, "vim",
+      {Param("method", "paper"), Param("relaxation", "none"), Param("max_iterations", "1"),
+       Param("round_iterations", "1"), Param("max_rounds", "1")});
+  const planners::FlownPlan jumped = planners::FlyPlan(context, *jump, scenario);
+  INFO("paper, one undamped step: flown " << jumped.objective << ", its own "
+                                          << jumped.report.optimised_objective.value_or(-1.0));
+  CHECK(jumped.report.fallback == "start");
+  CHECK(jumped.objective == Approx(greedy.objective).epsilon(0.01));
+  REQUIRE(jumped.report.optimised_objective.has_value());
+  CHECK(*jumped.report.optimised_objective < 0.5 * greedy.objective);
+  CHECK(vim.report.fallback.empty() == (*vim.report.optimised_objective >= vim.objective * 0.99));
 }

@@ -72,6 +72,10 @@ class ControlProblem {
   // per-step B_d^T lambda_{k+1} products, when asked for: VIM's control law needs it).
   ProblemValue Evaluate(const ControlPlan& u, const SeparationMultipliers& multipliers,
                         ControlPlan* grad = nullptr, ControlPlan* costate_b = nullptr) const;
+  // dPhi/ds_i at the separation times, [m * n + i] (row m as in FineRollout), of the latest
+  // Evaluate that computed a gradient: what the costate integrates (eq. 22's g, separation
+  // included). The paper's VIM integrates it itself (paper_vim.hpp).
+  const std::vector<Eigen::Vector2d>& StateGradient() const { return scratch_gradient_; }
   // gamma <- max(0, gamma + rho h) for every pair that is active or violated.
   void UpdateMultipliers(const ControlPlan& u, SeparationMultipliers& multipliers) const;
   // max c_il (m^2, clipped at 0) over the separation times of the plan u, against the

@@ -4,27 +4,14 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <mutex>
-#include <set>
-#include <tuple>
+#include <string>
 
 namespace trackcover::planners {
 namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
-
-// One pair of vehicles at one separation time whose distance is an explicit constraint.
-struct PairStep {
-  int k;  // control interval: from t_k to t_{k+1}
-  int j;  // separation time (j + 1) / h into it; j = h - 1 is t_{k+1}, a state variable
-  int i;
-  int l;
-  bool operator<(const PairStep& o) const {
-    return std::tie(k, j, i, l) < std::tie(o.k, o.j, o.i, o.l);
-  }
-};
 
 class DirectNlp : public Ipopt::TNLP {
  public:
@@ -280,25 +267,6 @@ class DirectNlp : public Ipopt::TNLP {
   std::vector<Index> offset_;
 };
 
-// Pair-steps within `slack` metres of touching in the rollout of `u`, at every separation time.
-std::set<PairStep> NearPairs(const ControlProblem& problem, const ControlPlan& u, double slack) {
-  const sim::NetworkPositions fine = problem.FineRollout(u);
-  const int h = problem.SeparationSubsteps();
-  std::set<PairStep> pairs;
-  const int n = problem.NumVehicles();
-  for (std::size_t m = 0; m < fine.size(); ++m) {
-    for (int i = 0; i < n; ++i) {
-      for (int l = i + 1; l < n; ++l) {
-        const double reach = problem.Required(static_cast<int>(m), i, l) + slack;
-        if ((fine[m][i] - fine[m][l]).squaredNorm() < reach * reach) {
-          pairs.insert({static_cast<int>(m) / h, static_cast<int>(m) % h, i, l});
-        }
-      }
-    }
-  }
-  return pairs;
-}
-
 // Debian's Ipopt solves its linear systems with sequential MUMPS, which keeps process-wide
 // state (its load-balancing buffers, DMUMPS_LOAD_INIT): two solves at once on two threads
 // crash it ("PB allocation in DMUMPS_LOAD_INIT"). So Ipopt runs one solve at a time in a
@@ -309,57 +277,83 @@ std::mutex& IpoptLock() {
   return lock;
 }
 
+// ApplicationReturnStatus by its name in IpReturnCodes_inc.h.
+std::string StatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
+  }
+  return "Ipopt status " + std::to_string(static_cast<int>(status));
+}
+
 }  // namespace
 
 DirectResult SolveDirect(const ControlProblem& problem, const ControlPlan& initial,
                          const DirectSettings& settings) {
-  DirectResult result;
-  result.controls = initial;
-  // Constraint generation: start with the pairs that come near in the guess, add every pair
-  // the solution violates, re-solve from it; all pairs stay feasible at the end.
-  std::set<PairStep> pairs = NearPairs(problem, initial, 2.0);
-  // P_d gradients are ~1e-4: unscaled, Ipopt would call the start optimal (its dual
-  // infeasibility already under tol). Scale the objective so its largest gradient is ~1.
-  ControlPlan grad;
-  problem.Evaluate(initial, SeparationMultipliers{}, &grad);
-  double grad_max = 0.0;
-  for (const auto& row : grad) {
-    for (const Eigen::Vector2d& g : row) grad_max = std::max(grad_max, g.cwiseAbs().maxCoeff());
-  }
-  const double objective_scale = grad_max > 0.0 ? std::clamp(1.0 / grad_max, 1.0, 1e8) : 1.0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int round = 0; round < settings.max_constraint_rounds; ++round) {
-    const double remaining =
-        settings.max_seconds -
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (remaining <= 0.0) break;
-    const std::lock_guard ipopt_lock(IpoptLock());
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-    app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
-    app->Options()->SetNumericValue("tol", settings.tolerance);
-    app->Options()->SetNumericValue("max_cpu_time", remaining);
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
-    app->Options()->SetNumericValue("obj_scaling_factor", objective_scale);
-    if (app->Initialize() != Ipopt::Solve_Succeeded) break;
-    auto* nlp = new DirectNlp(problem, problem.InitialStates(), result.controls,
-                              std::vector<PairStep>(pairs.begin(), pairs.end()));
-    Ipopt::SmartPtr<Ipopt::TNLP> handle = nlp;
-    app->OptimizeTNLP(handle);
-    result.iterations += nlp->iterations;
-    result.converged = nlp->solved;
-    result.separation_constraints = static_cast<int>(pairs.size());
-    if (!nlp->solution.empty()) result.controls = nlp->solution;
-    result.objective_history.push_back(
-        problem.Evaluate(result.controls, SeparationMultipliers{}).merit);
-    const std::set<PairStep> violated = NearPairs(problem, result.controls, 0.0);
-    const std::size_t before = pairs.size();
-    pairs.insert(violated.begin(), violated.end());
-    if (pairs.size() == before) break;
-  }
-  return result;
+  return SolveByConstraintGeneration(
+      problem, initial, settings,
+      [&](const ControlPlan& guess, const std::vector<PairStep>& pairs, double seconds,
+          double objective_scale) {
+        DirectRound round;
+        const std::lock_guard ipopt_lock(IpoptLock());
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+        app->Options()->SetIntegerValue("print_level", 0);
+        app->Options()->SetStringValue("sb", "yes");
+        app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+        app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+        app->Options()->SetNumericValue("tol", settings.tolerance);
+        app->Options()->SetNumericValue("max_cpu_time", seconds);
+        app->Options()->SetStringValue("mu_strategy", "adaptive");
+        app->Options()->SetNumericValue("obj_scaling_factor", objective_scale);
+        const Ipopt::ApplicationReturnStatus init = app->Initialize();
+        if (init != Ipopt::Solve_Succeeded) {
+          round.status = StatusName(init);
+          return round;
+        }
+        auto* nlp = new DirectNlp(problem, problem.InitialStates(), guess, pairs);
+        Ipopt::SmartPtr<Ipopt::TNLP> handle = nlp;
+        round.status = StatusName(app->OptimizeTNLP(handle));
+        round.iterations = nlp->iterations;
+        round.solved = nlp->solved;
+        round.controls = nlp->solution;
+        return round;
+      });
 }
 
 }  // namespace trackcover::planners

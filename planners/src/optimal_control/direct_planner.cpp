@@ -2,6 +2,7 @@
 
 #include "optimal_control/direct_nlp.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
+#include "optimal_control/slsqp_direct.hpp"
 #include "trackcover/sim/resources.hpp"
 
 namespace trackcover::planners {
@@ -29,33 +30,44 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
   PlannerEntry entry;
   entry.name = "direct";
   entry.summary =
-      "direct method: states and controls transcribed at the same K points into an NLP with "
-      "exact first derivatives, solved by Ipopt (the paper's comparison for VIM)";
+      "direct method (the paper's comparison for VIM): the problem transcribed at the same K "
+      "points into an NLP with exact first derivatives, solved by Ipopt (states and controls "
+      "as variables) or by SQP (NLopt's SLSQP, the controls as variables)";
   entry.params = OptimalControlParams(init_planners);
   const auto shared_init =
       std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  entry.params.push_back({"solver",
+                          ParamType::kChoice,
+                          "ipopt",
+                          std::nullopt,
+                          std::nullopt,
+                          {"ipopt", "slsqp"},
+                          "Ipopt (interior point, sparse, limited-memory Hessian) on states and "
+                          "controls, or SLSQP (dense SQP, BFGS Hessian) on the controls: small "
+                          "sizes only"});
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
                           "500",
                           1.0,
                           1e6,
                           {},
-                          "Ipopt iterations per constraint-generation round"});
+                          "iterations per constraint-generation round (SLSQP: evaluations)"});
   entry.params.push_back({"tolerance",
                           ParamType::kDouble,
                           "1e-6",
                           Exclusive(0.0),
                           1.0,
                           {},
-                          "Ipopt's convergence tolerance (tol)"});
+                          "convergence tolerance (Ipopt's tol; SLSQP's relative change of Phi)"});
   entry.params.push_back(
       {"max_seconds",
        ParamType::kDouble,
-       "1e6",
+       "60",
        1e-3,
        1e9,
        {},
-       "time budget over all constraint-generation rounds (Ipopt's max_cpu_time: the rest of it)"});
+       "time budget over all constraint-generation rounds, each round getting the rest (Ipopt: "
+       "CPU time; SLSQP: wall time); stopped there, converged is false and the status says why"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
     CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
   };
@@ -66,17 +78,15 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
     settings.max_iterations = values.Int("max_iterations");
     settings.tolerance = values.Double("tolerance");
     settings.max_seconds = values.Double("max_seconds");
+    const bool slsqp = values.Choice("solver") == "slsqp";
     return std::make_unique<OptimalControlPlanner>(
         "direct", context, values,
-        [settings](const ControlProblem& problem, ControlPlan initial) {
-          DirectResult r = SolveDirect(problem, initial, settings);
-          return OptimisedPlan{std::move(r.controls),
-                               r.iterations,
-                               r.converged,
-                               std::move(r.objective_history),
-                               {},
-                               {},
-                               {}};
+        [settings, slsqp](const ControlProblem& problem, ControlPlan initial) {
+          DirectResult r = slsqp ? SolveDirectSlsqp(problem, initial, settings)
+                                 : SolveDirect(problem, initial, settings);
+          return OptimisedPlan{
+              std::move(r.controls),          r.iterations, r.converged, std::move(r.status),
+              std::move(r.objective_history), {},           {},          {}};
         },
         shared_init);
   };

@@ -147,6 +147,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   OptimisedPlan result = optimiser_(problem, initial);
   report_.iterations += result.iterations;
   report_.converged = result.converged;
+  report_.solver_status = result.solver_status;
   const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
     to.insert(to.end(), from.begin(), from.end());
   };
@@ -161,6 +162,10 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
   // violation is what max_constraint_violation reports.
   const bool keep_start = final_j < start_j;
+  if (first_plan_step == 0) {
+    report_.fallback = keep_start ? "start" : "";
+    report_.optimised_objective = final_j;
+  }
   if (planned_j) *planned_j = keep_start ? start_j : final_j;
   ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
   report_.max_constraint_violation = problem.MaxViolation(flown);
@@ -188,6 +193,7 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   if (!baseline_world_controls_.empty() &&
       WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+    report_.fallback = "start";
   }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();

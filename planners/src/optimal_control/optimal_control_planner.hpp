@@ -19,6 +19,7 @@ struct OptimisedPlan {
   ControlPlan controls;
   int iterations = 0;
   bool converged = false;
+  std::string solver_status;  // sim::PlanReport::solver_status
   std::vector<double> objective_history;
   std::vector<double> coverage_history;  // the three below may be empty
   std::vector<double> violation_history;

@@ -39,21 +39,6 @@ double Dot(const ControlPlan& a, const ControlPlan& b) {
   return sum;
 }
 
-// The Hamiltonian's maximiser over the box, per step and vehicle (eq. 23).
-ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int steps) {
-  ControlPlan target = costate_b;
-  for (auto& row : target) {
-    for (Eigen::Vector2d& u : row) {
-      if (alpha > 0.0) {
-        u = (u * (steps / (2.0 * alpha))).cwiseMax(-1.0).cwiseMin(1.0);
-      } else {
-        u = u.unaryExpr([](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); });
-      }
-    }
-  }
-  return target;
-}
-
 // Thrown inside a run whose result is no longer wanted (RunVimOneLevel's speculative restart);
 // caught in this file, by the thread that runs it.
 struct RunStopped {};
@@ -78,7 +63,7 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
   ++result.evaluations;
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-    ControlPlan direction = HamiltonianMaximiser(costate_b, problem.Alpha(), steps);
+    ControlPlan direction = Eq23Control(costate_b, problem.Alpha(), steps);
     double max_step = 0.0;
     for (int k = 0; k < steps; ++k) {
       for (std::size_t i = 0; i < u[k].size(); ++i) {
@@ -147,6 +132,19 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
   return solved.converged;
 }
 
+// One round at fixed multipliers: the paper's iteration (paper_vim.hpp).
+bool PaperRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                const VimSettings& settings, ControlPlan& u, VimResult& result,
+                const std::stop_token& stop) {
+  const PaperRoundResult round = PaperVimRound(
+      problem, multipliers, settings.paper, settings.max_iterations, u,
+      [&](const ProblemValue& value, double change) { Record(result, value, change); },
+      [&] { ThrowIfStopped(stop); }, result.iterations);
+  result.iterations += round.iterations;
+  result.evaluations += round.evaluations;
+  return round.converged;
+}
+
 // RunVimOnce, stopped (by RunStopped) between evaluations once `stop` is requested.
 VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
                           const VimSettings& settings, double give_up_below,
@@ -169,9 +167,18 @@ VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
     ++result.rounds;
     VimSettings rs = settings;
     if (round > 0) rs.max_iterations = settings.round_iterations;
-    const bool round_converged = settings.update == VimUpdate::kHamiltonian
-                                     ? HamiltonianRound(problem, multipliers, rs, u, result, stop)
-                                     : QuasiNewtonRound(problem, multipliers, rs, u, result, stop);
+    bool round_converged = false;
+    switch (settings.method) {
+      case VimMethod::kAdjointLbfgs:
+        round_converged = QuasiNewtonRound(problem, multipliers, rs, u, result, stop);
+        break;
+      case VimMethod::kHamiltonian:
+        round_converged = HamiltonianRound(problem, multipliers, rs, u, result, stop);
+        break;
+      case VimMethod::kPaper:
+        round_converged = PaperRound(problem, multipliers, rs, u, result, stop);
+        break;
+    }
     value = problem.Evaluate(u, multipliers);
     if (round == 0) result.first_round_coverage = value.coverage;
     result.converged = round_converged && value.max_violation <= settings.max_violation;
@@ -325,6 +332,7 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   // The refinement's first round costs n K per iteration: a fixed budget gives every size about
   // the same time, and small networks, whose iterations are cheap, more of them.
   VimSettings refine = settings;
+  refine.paper.first_iteration = settings.paper.first_iteration + coarse_result.iterations;
   refine.max_iterations = static_cast<int>(
       std::clamp(settings.refine_budget / (static_cast<double>(n) * steps), 1.0, 1e6));
   VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),

@@ -4,25 +4,28 @@
 // backward from Tf (lambda(Tf) = 0), which gives dPhi/du_k = B_d^T lambda_{k+1} - 2 alpha u_k / K,
 // and then corrects the control towards the conditions' fixed point
 //   u = sat(K B_d^T lambda / (2 alpha))            (eq. 23 with the bounds of eq. 2).
-// Two corrections share that fixed point:
-//  - kHamiltonian: u <- u + beta (u* - u) with u* the Hamiltonian's maximiser, beta halved until
-//    Phi rises (Armijo). The paper's update, relaxed so that it converges; with the paper's
-//    small alpha u* is bang-bang and the accepted beta is small, so progress is slow.
-//  - kQuasiNewton (default): the same costate gradient in a projected L-BFGS step
+// Three corrections (VimMethod) share that fixed point:
+//  - kAdjointLbfgs (default): the costate (adjoint) gradient in a projected L-BFGS step
 //    (box_quasi_newton.hpp), whose fixed points are exactly those of eq. 23 with the bounds.
+//  - kHamiltonian: u <- u + beta (u* - u) with u* the Hamiltonian's maximiser, beta halved until
+//    Phi rises (Armijo); with the paper's small alpha u* is bang-bang and the accepted beta is
+//    small, so progress is slow.
+//  - kPaper: the paper's iteration as written, eq. 26 on eq. 25 (paper_vim.hpp).
 // The separation constraints enter through an augmented Lagrangian (control_problem.hpp) whose
 // multipliers gamma are updated between rounds, its weight raised when progress is slow.
 #include <limits>
 #include <vector>
 
 #include "optimal_control/control_problem.hpp"
+#include "optimal_control/paper_vim.hpp"
 
 namespace trackcover::planners {
 
-enum class VimUpdate { kHamiltonian, kQuasiNewton };
+enum class VimMethod { kAdjointLbfgs, kHamiltonian, kPaper };
 
 struct VimSettings {
-  VimUpdate update = VimUpdate::kQuasiNewton;
+  VimMethod method = VimMethod::kAdjointLbfgs;
+  PaperVimSettings paper;  // kPaper's own: its nested integrals, relaxation and tolerance
   // The first round, at the smallest weight, is where coverage is won; the later ones mostly
   // part the sensors and need far fewer iterations (measured on paper_fig5, docs/vim.md).
   int max_iterations = 300;         // in the first augmented-Lagrangian round

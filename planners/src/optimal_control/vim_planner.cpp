@@ -14,14 +14,41 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.params = OptimalControlParams(init_planners);
   const auto shared_init =
       std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
-  entry.params.push_back({"update",
+  entry.params.push_back({"method",
                           ParamType::kChoice,
-                          "quasi_newton",
+                          "adjoint_lbfgs",
                           std::nullopt,
                           std::nullopt,
-                          {"quasi_newton", "hamiltonian"},
-                          "control correction towards u = sat(K B^T lambda / 2 alpha): projected "
-                          "L-BFGS on the costate gradient, or the relaxed Hamiltonian maximiser"});
+                          {"adjoint_lbfgs", "hamiltonian", "paper"},
+                          "correction towards u = sat(K B^T lambda / 2 alpha): projected L-BFGS on "
+                          "the costate (adjoint) gradient, the Hamiltonian maximiser with a line "
+                          "search, or the paper's iteration (eq. 26) with a relaxation"});
+  entry.params.push_back(
+      {"integrals",
+       ParamType::kChoice,
+       "running_sums",
+       std::nullopt,
+       std::nullopt,
+       {"running_sums", "euler"},
+       "method=paper: its nested integrals as running sums (O(n K) per "
+       "iteration) or a fresh Euler sum per time (O(n K^2), the paper's count)"});
+  entry.params.push_back({"relaxation",
+                          ParamType::kChoice,
+                          "open_loop",
+                          std::nullopt,
+                          std::nullopt,
+                          {"open_loop", "none"},
+                          "method=paper: u <- u + beta_l (u* - u) with beta_l = 2 / (l + 2) "
+                          "(Frank-Wolfe's step), or beta = 1 (the iteration as written, which "
+                          "does not converge)"});
+  entry.params.push_back({"fixed_point_tolerance",
+                          ParamType::kDouble,
+                          "1e-3",
+                          0.0,
+                          1.0,
+                          {},
+                          "method=paper: a round converges when max |u - sat(K B^T lambda / 2 "
+                          "alpha)| is at most this"});
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
                           "300",
@@ -101,8 +128,16 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(context.scenario(), values);
     VimSettings settings;
-    settings.update = values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian
-                                                               : VimUpdate::kQuasiNewton;
+    const std::string method = values.Choice("method");
+    settings.method = method == "paper"         ? VimMethod::kPaper
+                      : method == "hamiltonian" ? VimMethod::kHamiltonian
+                                                : VimMethod::kAdjointLbfgs;
+    settings.paper.integrals = values.Choice("integrals") == "euler"
+                                   ? NestedIntegrals::kEuler
+                                   : NestedIntegrals::kRunningSums;
+    settings.paper.relaxation =
+        values.Choice("relaxation") == "none" ? PaperRelaxation::kNone : PaperRelaxation::kOpenLoop;
+    settings.paper.tolerance = values.Double("fixed_point_tolerance");
     settings.max_iterations = values.Int("max_iterations");
     settings.round_iterations = values.Int("round_iterations");
     settings.initial_rho = values.Double("initial_rho");
@@ -120,6 +155,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
           return OptimisedPlan{std::move(r.controls),
                                r.iterations,
                                r.converged,
+                               {},
                                std::move(r.merit_history),
                                std::move(r.coverage_history),
                                std::move(r.violation_history),

@@ -2,6 +2,7 @@
 // The closed-loop planner interface the world calls in the first phase of every step.
 // Concrete planners and their registry live in planners/; sim only knows this contract.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +32,15 @@ struct PlanReport {
   std::vector<double> violation_history;       // max (r_i + r_l)^2 - ||s_i - s_l||^2, m^2
   std::vector<double> control_change_history;  // max |u change| of the iteration
   double plan_seconds = 0.0;                   // its own time in Setup, shared precomputation apart
+  // Optimising planners (vim, direct): the solver's own account of why it stopped (direct:
+  // Ipopt's ApplicationReturnStatus or NLopt's result, by name); empty where there is none.
+  std::string solver_status;
+  // "start" when the flown plan is the initial guess, because the optimiser's own plan ended
+  // below it; empty when the optimiser's plan is flown. Then optimised_objective, not the
+  // flown J, is the method's.
+  std::string fallback;
+  // J (at the world's steps, without contacts) of the optimiser's own plan, flown or not.
+  std::optional<double> optimised_objective;
 };
 
 class Planner {

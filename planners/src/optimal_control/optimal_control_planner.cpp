@@ -157,6 +157,10 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
   // violation is what max_constraint_violation reports.
   const bool keep_start = final_j < start_j;
+  if (first_plan_step == 0) {
+    report_.fallback = keep_start ? "start" : "";
+    report_.optimised_objective = final_j;
+  }
   if (planned_j) *planned_j = keep_start ? start_j : final_j;
   ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
   report_.max_constraint_violation = problem.MaxViolation(flown);
@@ -166,6 +170,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
 void OptimalControlPlanner::Account(const OptimisedPlan& result) {
   report_.iterations += result.iterations;
   report_.converged = result.converged;
+  report_.solver_status = result.solver_status;
   const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
     to.insert(to.end(), from.begin(), from.end());
   };
@@ -197,6 +202,7 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
       WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
     plan_ = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
+    report_.fallback = "start";
   }
   if (loop_.closed) {
     predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid(), belief_replan_.cell);

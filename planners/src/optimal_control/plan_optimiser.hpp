@@ -1,6 +1,7 @@
 #pragma once
 // What the optimal-control planners hand their optimiser (vim's or direct's) and get back.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "optimal_control/control_problem.hpp"
@@ -11,6 +12,7 @@ struct OptimisedPlan {
   ControlPlan controls;
   int iterations = 0;
   bool converged = false;
+  std::string solver_status;  // sim::PlanReport::solver_status
   std::vector<double> objective_history;
   std::vector<double> coverage_history;  // the three below may be empty
   std::vector<double> violation_history;

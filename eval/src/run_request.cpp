@@ -121,6 +121,8 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
                           sim::DescribeBytes(limits::kMemoryBytes) +
                           ": use fewer --targets, --threads or --initial-conditions");
   }
+  // A closed-loop mission's world keeps a belief per target for the planners that read one.
+  if (closed > 0) sim::CheckBeliefResources(scenario, scenario.NumTargets());
   sim::CheckMarginalTable(scenario, scenario.NumSteps(), threads);
 }
 

@@ -84,7 +84,7 @@ namespace {
 // A re-plan's candidates are this many times sparser than Setup's (each is refined by the same
 // compass search): a quarter of the columns and of the placement's scan, which is most of a
 // re-plan's time on paper_fig5 (docs/closed-loop.md, "Greedy").
-constexpr double kReplanSpacing = 2.0;
+constexpr double kReplanSpacing = 3.0;
 
 }  // namespace
 

@@ -14,7 +14,7 @@ namespace {
 // keeps the planner grid (a control per planner interval), and runs a first round of 40
 // iterations and at most five more of 15.
 constexpr int kReplanHold = 1;
-constexpr int kReplanIterations = 40;
+constexpr int kReplanIterations = 10;
 constexpr int kReplanRounds = 6;
 constexpr int kReplanRoundIterations = 15;
 

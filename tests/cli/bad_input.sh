@@ -33,6 +33,12 @@ sed -e 's/^target:$/targets: []/' -e '/^targets: \[\]/,/^sensors:/{/^targets\|^s
 line=$(grep -n '^targets' "$out/no_targets.yaml" | cut -d: -f1)
 expect 2 "no_targets.yaml:$line:10: targets: expected a non-empty list of target models" \
   -- "$bin" validate "$out/no_targets.yaml"
+# A closed-loop re-plan period below the world's time step (0.1 s), at its key.
+sed 's/^  name: grid.*/  name: vim\n  params: {loop: closed, replan_period: 0.05}/' "$scenario" > "$out/replan.yaml"
+line=$(grep -n 'replan_period' "$out/replan.yaml" | cut -d: -f1)
+expect 2 "replan.yaml:$line:41: planner.params.replan_period: .* below the world's time step" \
+  -- "$bin" run "$out/replan.yaml" --out "$out/run_replan"
+[ ! -e "$out/run_replan" ] || fail "a rejected scenario wrote output"
 expect 2 "unknown planner 'nope'" -- "$bin" run "$scenario" --planner nope --out "$out/run2"
 [ ! -e "$out/run2" ] || fail "an unknown planner wrote output"
 expect 2 "expected a number" -- "$bin" run "$scenario" --param control_weight=abc --out "$out/run3"

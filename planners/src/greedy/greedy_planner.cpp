@@ -82,8 +82,8 @@ void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
 namespace {
 
 // A re-plan's candidates are this many times sparser than Setup's (each is refined by the same
-// compass search): a quarter of the columns and of the placement's scan, which is most of a
-// re-plan's time on paper_fig5 (docs/closed-loop.md, "Greedy").
+// compass search): a ninth of the columns and of the placement's scan, which are most of a
+// re-plan's time on paper_fig5 (docs/closed-loop.md, "Defaults, and why").
 constexpr double kReplanSpacing = 3.0;
 
 }  // namespace

@@ -11,8 +11,9 @@ namespace trackcover::planners {
 namespace {
 
 // Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a re-plan
-// keeps the planner grid (a control per planner interval), and runs a first round of 40
-// iterations and at most five more of 15.
+// keeps the planner grid (a control per planner interval), and runs a first round of 10
+// iterations (it starts from the current plan, near its optimum) and at most five more of 15,
+// which part the FoVs.
 constexpr int kReplanHold = 1;
 constexpr int kReplanIterations = 10;
 constexpr int kReplanRounds = 6;

@@ -4,18 +4,14 @@
 #include <cstdio>
 
 #include "trackcover/eval/outputs.hpp"
+
+#include "fixed_text.hpp"
 #include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::eval {
 namespace {
 
 using sim::FormatNumber;
-
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
 
 std::optional<double> MedianTime(const sim::Scenario& scenario, const ReportSummary& reports) {
   if (!reports.first_report_median_step) return std::nullopt;

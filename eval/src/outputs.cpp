@@ -1,19 +1,12 @@
 #include "trackcover/eval/outputs.hpp"
 
-#include <cstdio>
-
+#include "fixed_text.hpp"
 #include "trackcover/sim/output_files.hpp"
 
 namespace trackcover::eval {
 namespace {
 
 using sim::FormatNumber;
-
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
 
 std::string MeanSd(const Stat& stat, int decimals = 4) {
   return Fixed(stat.mean, decimals) + " ± " + Fixed(stat.sd, decimals);

@@ -1,13 +1,13 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "closed_loop/replan_schedule.hpp"
 #include "planner_test_support.hpp"
+#include "support/fingerprint.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/sim/mission.hpp"
@@ -19,21 +19,16 @@ using planners::testing::Param;
 
 namespace {
 
-// FNV-1a over the bytes of every flown position and control: a golden fingerprint of a plan.
+// Every flown position and control: a golden fingerprint of a plan.
 std::uint64_t Fingerprint(const planners::FlownPlan& flown) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  auto mix = [&](double value) {
-    unsigned char bytes[sizeof(double)];
-    std::memcpy(bytes, &value, sizeof value);
-    for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-  };
+  testing::Fingerprinter hash;
   for (const auto& row : flown.positions) {
-    for (const auto& p : row) mix(p.x()), mix(p.y());
+    for (const auto& p : row) hash.Mix(p.x()), hash.Mix(p.y());
   }
   for (const auto& row : flown.controls) {
-    for (const auto& u : row) mix(u.x()), mix(u.y());
+    for (const auto& u : row) hash.Mix(u.x()), hash.Mix(u.y());
   }
-  return hash;
+  return hash.Value();
 }
 
 }  // namespace

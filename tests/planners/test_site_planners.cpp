@@ -8,6 +8,7 @@
 #include "sites/grid_planner.hpp"
 #include "sites/random_planner.hpp"
 #include "sites/site_planner.hpp"
+#include "support/fingerprint.hpp"
 #include "support/paper_fig5.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/registry.hpp"
@@ -132,25 +133,20 @@ TEST_CASE("site planners assign sites by minimum total travel", "[grid]") {
 }
 
 namespace {
-// FNV-1a over the bytes of every double in the record: a golden fingerprint of a mission.
+// Every double in the record: a golden fingerprint of a mission.
 std::uint64_t Fingerprint(const sim::MissionRecord& record) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  auto mix = [&](double value) {
-    unsigned char bytes[sizeof(double)];
-    std::memcpy(bytes, &value, sizeof value);
-    for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-  };
+  testing::Fingerprinter hash;
   for (const auto& step : record.vehicle_states) {
     for (const auto& s : step) {
-      for (double v : s) mix(v);
+      for (double v : s) hash.Mix(v);
     }
   }
   for (const auto& step : record.target_positions) {
-    for (const auto& x : step) mix(x.x()), mix(x.y());
+    for (const auto& x : step) hash.Mix(x.x()), hash.Mix(x.y());
   }
-  for (const auto& e : record.detections) mix(e.time), mix(e.sensor);
-  for (const auto& e : record.contacts) mix(e.time), mix(e.vehicle), mix(e.other);
-  return hash;
+  for (const auto& e : record.detections) hash.Mix(e.time), hash.Mix(e.sensor);
+  for (const auto& e : record.contacts) hash.Mix(e.time), hash.Mix(e.vehicle), hash.Mix(e.other);
+  return hash.Value();
 }
 }  // namespace
 

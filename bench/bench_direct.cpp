@@ -260,14 +260,27 @@ void Growth() {
 
 void Figure(const std::filesystem::path& dir) {
   const Case c(5, 100);
+  // Iteration caps, each a run of its own; 0: the method's defaults. VIM's cap is its first
+  // round's, so a capped run is not a prefix of the default one; a direct run converged before
+  // its cap ends its series.
+  const auto doubling = [](int last) {
+    std::vector<int> caps;
+    for (int cap = 1; cap <= last; cap *= 2) caps.push_back(cap);
+    return caps;
+  };
+  std::vector<int> vim_caps = doubling(256);
+  vim_caps.push_back(0);
+  std::vector<int> ipopt_caps = doubling(2048);
+  ipopt_caps.push_back(1000000);
   struct Series {
     Method method;
-    int last_cap;
+    std::vector<int> caps;
+    bool stop_when_converged;
   };
-  const std::vector<Series> series = {{kVimDefault, 300},
-                                      {kVimPaper, 300},
-                                      {{"direct Ipopt", Direct(false, 0)}, 2048},
-                                      {{"direct SLSQP", Direct(true, 0)}, 128}};
+  const std::vector<Series> series = {{kVimDefault, vim_caps, false},
+                                      {kVimPaper, vim_caps, false},
+                                      {{"direct Ipopt", Direct(false, 0)}, ipopt_caps, true},
+                                      {{"direct SLSQP", Direct(true, 0)}, doubling(256), true}};
   std::filesystem::create_directories(dir);
   std::ofstream csv(dir / "j_vs_time.csv");
   csv << "# method, iteration cap, CPU s, J (planner grid), max violation (m^2), iterations\n";
@@ -275,7 +288,7 @@ void Figure(const std::filesystem::path& dir) {
   std::printf("start (greedy): J %.4f\n", start_j);
   for (const Series& s : series) {
     csv << "# " << s.method.name << "\n";
-    for (int cap = 1; cap <= s.last_cap; cap *= 2) {
+    for (const int cap : s.caps) {
       const Outcome o = s.method.run(c, cap, 1e9);
       csv << '"' << s.method.name << "\"," << cap << ',' << o.cpu_seconds << ',' << o.j << ','
           << o.violation << ',' << o.iterations << '\n';
@@ -283,7 +296,7 @@ void Figure(const std::filesystem::path& dir) {
                   s.method.name.c_str(), cap, o.cpu_seconds, o.j, o.violation, o.iterations,
                   o.status.c_str());
       std::fflush(stdout);
-      if (o.converged) break;  // stopped by its own test before the cap
+      if (s.stop_when_converged && o.converged) break;
     }
     csv << "\n\n";  // a gnuplot data block per method
   }

@@ -30,6 +30,9 @@ expect "planner.params.steps: the direct NLP would have 4e\+05 variables" \
   -- "$bin" plan "$out/n1000.yaml" --planner direct --out "$out/o"
 expect "planner.params.steps: the direct NLP would have 4e\+05 variables" -- "$bin" montecarlo \
   "$out/n1000.yaml" --planners direct --initial-conditions 1 --targets 1 --no-plots --out "$out/o"
+# SLSQP's dense NLP (paper_fig5 at K = 100: 4000 controls); Ipopt takes the same problem.
+expect "planner.params.solver: SLSQP's dense NLP would have 4e\+03 variables" \
+  -- "$bin" plan "$scenario" --planner direct --param solver=slsqp --out "$out/o"
 # Command-line sizes: the option and what to change.
 expect "--targets 1e\+06: a mission record .* use fewer" \
   -- "$bin" run "$scenario" --targets 1000000 --out "$out/o"

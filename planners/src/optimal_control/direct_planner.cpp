@@ -8,7 +8,7 @@
 namespace trackcover::planners {
 namespace {
 
-void CheckDirectSize(const sim::Scenario& scenario, int steps) {
+void CheckDirectSize(const sim::Scenario& scenario, int steps, bool slsqp) {
   double variables = 0.0;
   for (const sim::SensorSpec& s : scenario.sensors) {
     variables += static_cast<double>(steps) * (s.dynamics.StateDim() + 2);
@@ -21,6 +21,17 @@ void CheckDirectSize(const sim::Scenario& scenario, int steps) {
                                  " vehicles x (states + 2 controls)), more than the limit of " +
                                  sim::DescribeCount(sim::limits::kMaxDirectVariables) +
                                  ": lower planner.params.steps, use fewer vehicles, or use vim");
+  }
+  const double controls = 2.0 * steps * scenario.NumSensors();
+  if (slsqp && controls > sim::limits::kMaxSqpVariables) {
+    throw sim::ScenarioError(ParamLocation(scenario, "solver"), "planner.params.solver",
+                             "SLSQP's dense NLP would have " + sim::DescribeCount(controls) +
+                                 " variables (" + std::to_string(steps) + " steps x " +
+                                 std::to_string(scenario.NumSensors()) +
+                                 " vehicles x 2 controls), more than its limit of " +
+                                 sim::DescribeCount(sim::limits::kMaxSqpVariables) +
+                                 ": lower planner.params.steps, use fewer vehicles, or use "
+                                 "solver=ipopt");
   }
 }
 
@@ -69,7 +80,8 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
        "time budget over all constraint-generation rounds, each round getting the rest (Ipopt: "
        "CPU time; SLSQP: wall time); stopped there, converged is false and the status says why"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
-    CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values));
+    CheckDirectSize(scenario, OptimalControlPlanner::PlanSteps(scenario, values),
+                    values.Choice("solver") == "slsqp");
   };
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
@@ -84,9 +96,13 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
         [settings, slsqp](const ControlProblem& problem, ControlPlan initial) {
           DirectResult r = slsqp ? SolveDirectSlsqp(problem, initial, settings)
                                  : SolveDirect(problem, initial, settings);
-          return OptimisedPlan{
-              std::move(r.controls),          r.iterations, r.converged, std::move(r.status),
-              std::move(r.objective_history), {},           {},          {}};
+          OptimisedPlan plan;
+          plan.controls = std::move(r.controls);
+          plan.iterations = r.iterations;
+          plan.converged = r.converged;
+          plan.solver_status = std::move(r.status);
+          plan.objective_history = std::move(r.objective_history);
+          return plan;
         },
         shared_init);
   };

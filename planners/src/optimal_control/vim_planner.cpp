@@ -155,7 +155,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
           return OptimisedPlan{std::move(r.controls),
                                r.iterations,
                                r.converged,
-                               {},
+                               {},  // solver_status: VIM's rounds are its own (converged)
                                std::move(r.merit_history),
                                std::move(r.coverage_history),
                                std::move(r.violation_history),

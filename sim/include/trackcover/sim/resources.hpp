@@ -86,6 +86,10 @@ inline constexpr double kMaxCoverageWork = 1e12;
 // grows faster than linearly (n = 5, K = 100: 2000 variables, ~70 s on this machine) and its
 // indices are ints; 2e5 already means hours.
 inline constexpr double kMaxDirectVariables = 2e5;
+// Controls (2 K per vehicle) the dense SQP solver (direct, solver=slsqp) is given at most: its
+// QP is O(N^3) per iteration and its work arrays O(N^2) (N = 1800, n = 9 at K = 100: 13 s per
+// iteration on this machine); paper_fig5's 4000 would be minutes per iteration.
+inline constexpr double kMaxSqpVariables = 2000;
 
 // Monte-Carlo limits (eval's run request).
 // Sampled track positions of one Monte-Carlo run, conditions x planners x M x (K + 1): each is

@@ -282,16 +282,34 @@ void Figure(const std::filesystem::path& dir) {
                                       {{"direct Ipopt", Direct(false, 0)}, ipopt_caps, true},
                                       {{"direct SLSQP", Direct(true, 0)}, doubling(256), true}};
   std::filesystem::create_directories(dir);
+  const double start_j = c.problem.Evaluate(c.guess, {}).coverage;
+  std::ofstream gp(dir / "j_vs_time.gp");
+  gp << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11' noenhanced\n"
+     << "set output 'j_vs_time.png'\n"
+     << "set datafile separator ','\n"
+     << "set logscale x\nset grid\nset key top left\n"
+     << "set xlabel 'CPU time of the optimiser (s)'\nset ylabel 'J on the planner grid'\n"
+     << "set title 'paper_fig5 model, n = 5, K = 100, seed 1, from greedy''s plan: one run per "
+        "iteration cap (open: FoVs overlap)'\n"
+     << "set yrange [0:*]\n"
+     << "plot " << start_j << " title 'start (greedy)' dt 2 lc rgb 'gray'";
+  for (std::size_t m = 0; m < series.size(); ++m) {
+    gp << ", \\\n  'j_vs_time.csv' index " << m
+       << " using 3:($5 <= 1e-3 ? $4 : 1/0) with points pt 7 lc " << m + 1 << " title '"
+       << series[m].method.name << "', '' index " << m
+       << " using 3:($5 > 1e-3 ? $4 : 1/0) with points pt 6 lc " << m + 1 << " notitle";
+  }
+  gp << "\n";
+  gp.close();
   std::ofstream csv(dir / "j_vs_time.csv");
   csv << "# method, iteration cap, CPU s, J (planner grid), max violation (m^2), iterations\n";
-  const double start_j = c.problem.Evaluate(c.guess, {}).coverage;
   std::printf("start (greedy): J %.4f\n", start_j);
   for (const Series& s : series) {
     csv << "# " << s.method.name << "\n";
     for (const int cap : s.caps) {
       const Outcome o = s.method.run(c, cap, 1e9);
       csv << '"' << s.method.name << "\"," << cap << ',' << o.cpu_seconds << ',' << o.j << ','
-          << o.violation << ',' << o.iterations << '\n';
+          << o.violation << ',' << o.iterations << std::endl;  // a stopped run keeps its rows
       std::printf("%s cap %d: CPU %.4g s, J %.4f, violation %.3g, %d iterations, %s\n",
                   s.method.name.c_str(), cap, o.cpu_seconds, o.j, o.violation, o.iterations,
                   o.status.c_str());
@@ -301,25 +319,6 @@ void Figure(const std::filesystem::path& dir) {
     csv << "\n\n";  // a gnuplot data block per method
   }
   csv.close();
-  std::ofstream gp(dir / "j_vs_time.gp");
-  gp << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
-     << "set output 'j_vs_time.png'\n"
-     << "set datafile separator ','\n"
-     << "set logscale x\nset grid\nset key bottom right\n"
-     << "set xlabel 'CPU time of the optimiser (s)'\nset ylabel 'J on the planner grid'\n"
-     << "set title 'paper\\_fig5 model, n = 5, K = 100, seed 1, from greedy''s plan (one run per "
-        "iteration cap; open: FoVs overlap)'\n"
-     << "set yrange [0:*]\n"
-     << "plot " << start_j << " title 'start (greedy)' dt 2 lc rgb 'gray'";
-  for (std::size_t m = 0; m < series.size(); ++m) {
-    gp << ", \\\n  'j_vs_time.csv' index " << m << " using 3:4 with lines lc " << m + 1
-       << " title '" << series[m].method.name << "'"
-       << ", '' index " << m << " using 3:($5 <= 1e-3 ? $4 : 1/0) with points pt 7 lc " << m + 1
-       << " notitle, '' index " << m << " using 3:($5 > 1e-3 ? $4 : 1/0) with points pt 6 lc "
-       << m + 1 << " notitle";
-  }
-  gp << "\n";
-  gp.close();
   const std::string command = "cd '" + dir.string() + "' && gnuplot j_vs_time.gp";
   if (std::system(command.c_str()) != 0) std::printf("gnuplot failed: %s\n", command.c_str());
 }

@@ -40,7 +40,7 @@ DirectResult SolveByConstraintGeneration(const ControlProblem& problem, const Co
                                          const DirectRoundSolver& solve_round) {
   DirectResult result;
   result.controls = initial;
-  result.status = "not started (no time left)";
+  result.status = "not started";
   std::set<PairStep> pairs = NearPairs(problem, initial, 2.0);
   ControlPlan grad;
   problem.Evaluate(initial, SeparationMultipliers{}, &grad);
@@ -52,7 +52,8 @@ DirectResult SolveByConstraintGeneration(const ControlProblem& problem, const Co
   const auto start = std::chrono::steady_clock::now();
   bool pairs_complete = false;
   bool solved_last = false;
-  for (int round = 0; round < settings.max_constraint_rounds; ++round) {
+  int rounds = 0;
+  for (; rounds < settings.max_constraint_rounds; ++rounds) {
     const double remaining =
         settings.max_seconds -
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -77,9 +78,15 @@ DirectResult SolveByConstraintGeneration(const ControlProblem& problem, const Co
   // that breaks constraints it holds.
   const double violation = problem.MaxViolation(result.controls);
   result.converged = solved_last && violation <= 1e-3;
+  if (!pairs_complete) {
+    result.status +=
+        rounds < settings.max_constraint_rounds
+            ? "; time budget spent (wall) after " + std::to_string(rounds) + " of " +
+                  std::to_string(settings.max_constraint_rounds) + " rounds"
+            : "; constraint generation stopped after its " + std::to_string(rounds) + " rounds";
+  }
   if (violation > 1e-3) {
-    result.status += " (separation violated by " + std::to_string(violation) + " m^2" +
-                     (pairs_complete ? ")" : ", constraint generation unfinished)");
+    result.status += "; separation violated by " + std::to_string(violation) + " m^2";
   }
   return result;
 }

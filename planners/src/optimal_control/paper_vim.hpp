@@ -15,9 +15,11 @@
 // constraints through the augmented Lagrangian's multipliers (eq. 19's gamma term), the same
 // ones the default method uses (vim_optimizer.hpp runs the rounds).
 //
-// The nested integrals (the state inside the costate's integral) are evaluated either by a
-// fresh Euler sum at every collocation time, O(n K^2) per iteration as the paper counts, or as
-// running sums carried from one time to the next, O(n K): the same numbers, in the same order.
+// The nested integrals (the state of eq. 24 inside the costate's integral of eq. 26): the
+// costate's integral at each collocation time either by a fresh Euler sum from Tf, O(n K^2)
+// per iteration as the paper counts, or as a running sum carried from one time to the next,
+// O(n K) (ControlProblem::Evaluate's recursion): the same numbers, in the same order. The state
+// is the problem's rollout in both (its separation search needs it anyway).
 //
 // Stabilisation: with the paper's small alpha the control law is bang-bang (K / (2 alpha) is
 // 5e5 at K = 100), and the undamped iteration does not converge: a sensor driven at the mass at

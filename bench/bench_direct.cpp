@@ -280,7 +280,7 @@ void Figure(const std::filesystem::path& dir) {
   const std::vector<Series> series = {{kVimDefault, vim_caps, false},
                                       {kVimPaper, vim_caps, false},
                                       {{"direct Ipopt", Direct(false, 0)}, ipopt_caps, true},
-                                      {{"direct SLSQP", Direct(true, 0)}, doubling(256), true}};
+                                      {{"direct SLSQP", Direct(true, 0)}, doubling(32), true}};
   std::filesystem::create_directories(dir);
   const double start_j = c.problem.Evaluate(c.guess, {}).coverage;
   std::ofstream gp(dir / "j_vs_time.gp");

@@ -9,6 +9,7 @@
 
 #include "trackcover/sim/events.hpp"
 #include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_belief.hpp"
 
 namespace trackcover::sim {
 
@@ -18,6 +19,11 @@ struct Observation {
   double time = 0.0;  // t_step
   std::span<const Eigen::VectorXd> vehicle_states;
   std::span<const DetectionEvent> detections_so_far;
+  // Every sensor's report at the end of the previous step (empty at step 0), and the posterior
+  // over each target learnt from every report so far (empty when the world keeps no belief).
+  std::span<const Look> last_looks;
+  std::span<const TargetBelief> beliefs;
+  bool new_detection = false;  // some sensor reported a detection at the end of the last step
 };
 
 // What a planner says about its own planning, for plan.json and benchmark logs.
@@ -54,6 +60,9 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  // Whether Act reads Observation.beliefs: the world then keeps a particle belief per target
+  // (its cost is particles x targets x sensors per step), otherwise it keeps none.
+  virtual bool UsesBelief() const { return false; }
 };
 
 }  // namespace trackcover::sim

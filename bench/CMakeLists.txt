@@ -47,7 +47,7 @@ target_compile_definitions(bench_baseline_table PRIVATE
 # VIM against the default and the baselines; CPU per iteration against n and K with fitted
 # slopes; J against CPU time), docs/benchmarks.md, "The paper's VIM and the direct methods".
 # White-box: planners/src.
-#   build/bin/bench_direct paper | growth | figure DIR
+#   build/bin/bench_direct paper | methods | growth | figure DIR
 add_executable(bench_direct bench_direct.cpp)
 target_link_libraries(bench_direct PRIVATE trackcover::planners trackcover::sim trackcover_warnings)
 target_include_directories(bench_direct PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)

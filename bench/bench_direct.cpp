@@ -6,6 +6,8 @@
 // Not a Google Benchmark; it prints tables:
 //   build/bin/bench_direct paper [SEEDS]   the paper's VIM, the default and the baselines on
 //                                          paper_fig5, flown (FlyPlan), seeds 1..SEEDS (20)
+//   build/bin/bench_direct methods [SEEDS] the VIM methods (adjoint_lbfgs, paper, hamiltonian)
+//                                          on paper_fig5 and paper_fig4, flown, seeds 1..SEEDS
 //   build/bin/bench_direct growth          CPU per iteration over n = 2, 5, 9 x K = 25, 50, 100
 //                                          and its fitted log-log slopes in n and in K
 //   build/bin/bench_direct figure DIR      J against CPU time at n = 5, K = 100, one run per
@@ -323,14 +325,70 @@ void Figure(const std::filesystem::path& dir) {
   if (std::system(command.c_str()) != 0) std::printf("gnuplot failed: %s\n", command.c_str());
 }
 
-void Paper(int seeds) {
-  const sim::Scenario base =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+struct Setting {
+  std::string label, planner;
+  std::vector<sim::PlannerParam> params;
+};
+
+// Every setting flown (FlyPlan) on seeds 1..seeds of one scenario, the belief precomputed once;
+// prints the J of each seed, "(start)" where the fallback flew the start.
+std::vector<std::vector<planners::FlownPlan>> FlySeeds(const std::string& scenario_name,
+                                                       const std::vector<Setting>& settings,
+                                                       int seeds) {
+  const sim::Scenario base = sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                                   "/scenarios/" + scenario_name + ".yaml");
   const planners::PlanningContext context(base);
-  struct Setting {
-    std::string label, planner;
-    std::vector<sim::PlannerParam> params;
-  };
+  std::vector<std::vector<planners::FlownPlan>> flown(settings.size());
+  std::printf("%s\n\n| seed |", scenario_name.c_str());
+  for (const Setting& s : settings) std::printf(" %s |", s.label.c_str());
+  std::printf("\n|---:|%s\n", std::string(settings.size() * 5, '-').c_str());
+  for (int seed = 1; seed <= seeds; ++seed) {
+    sim::Scenario condition = base;
+    condition.seed = static_cast<std::uint64_t>(seed);
+    std::printf("| %d |", seed);
+    for (std::size_t i = 0; i < settings.size(); ++i) {
+      flown[i].push_back(Fly(context, condition, settings[i].planner, settings[i].params));
+      const planners::FlownPlan& f = flown[i].back();
+      std::printf(" %.4f%s |", f.objective, f.report.fallback.empty() ? "" : " (start)");
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  return flown;
+}
+
+void PrintSummary(const std::vector<Setting>& settings,
+                  const std::vector<std::vector<planners::FlownPlan>>& flown) {
+  std::printf(
+      "\n| planner | J mean (SD) | own J mean | flew its start | flown violation "
+      "mean (max), m^2 | imposed violation max, m^2 | iterations mean | plan s mean | "
+      "converged |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    double sum = 0, sum2 = 0, own = 0, violation = 0, worst = 0, imposed = 0, iterations = 0,
+           seconds = 0;
+    int fallbacks = 0, converged = 0;
+    for (const planners::FlownPlan& f : flown[i]) {
+      sum += f.objective;
+      sum2 += f.objective * f.objective;
+      own += f.report.optimised_objective.value_or(f.objective);
+      violation += f.max_separation_violation;
+      worst = std::max(worst, f.max_separation_violation);
+      imposed = std::max(imposed, f.report.max_constraint_violation);
+      iterations += f.report.iterations;
+      seconds += f.report.plan_seconds > 0.0 ? f.report.plan_seconds : f.plan_seconds;
+      fallbacks += f.report.fallback.empty() ? 0 : 1;
+      converged += f.report.converged ? 1 : 0;
+    }
+    const double m = static_cast<double>(flown[i].size());
+    const double sd = m > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / m) / (m - 1))) : 0.0;
+    std::printf("| %s | %.4f (%.4f) | %.4f | %d | %.3g (%.3g) | %.3g | %.0f | %.3g | %d |\n",
+                settings[i].label.c_str(), sum / m, sd, own / m, fallbacks, violation / m, worst,
+                imposed, iterations / m, seconds / m, converged);
+  }
+}
+
+void Paper(int seeds) {
   const std::vector<Setting> settings = {
       {"vim (default: adjoint_lbfgs)", "vim", {}},
       {"vim method=paper", "vim", {Param("method", "paper")}},
@@ -346,46 +404,9 @@ void Paper(int seeds) {
       {"greedy", "greedy", {}},
       {"grid", "grid", {}},
       {"random", "random", {}}};
-  std::vector<std::vector<planners::FlownPlan>> flown(settings.size());
-  std::printf("| seed |");
-  for (const Setting& s : settings) std::printf(" %s |", s.label.c_str());
-  std::printf("\n|---:|%s\n", std::string(settings.size() * 5, '-').c_str());
-  for (int seed = 1; seed <= seeds; ++seed) {
-    sim::Scenario condition = base;
-    condition.seed = static_cast<std::uint64_t>(seed);
-    std::printf("| %d |", seed);
-    for (std::size_t i = 0; i < settings.size(); ++i) {
-      flown[i].push_back(Fly(context, condition, settings[i].planner, settings[i].params));
-      const planners::FlownPlan& f = flown[i].back();
-      std::printf(" %.4f%s |", f.objective, f.report.fallback.empty() ? "" : " (start)");
-    }
-    std::printf("\n");
-    std::fflush(stdout);
-  }
-  std::printf(
-      "\n| planner | J mean (SD) | own J mean | flew its start | flown violation "
-      "mean (max), m^2 | iterations mean | plan s mean | converged |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (std::size_t i = 0; i < settings.size(); ++i) {
-    double sum = 0, sum2 = 0, own = 0, violation = 0, worst = 0, iterations = 0, seconds = 0;
-    int fallbacks = 0, converged = 0;
-    for (const planners::FlownPlan& f : flown[i]) {
-      sum += f.objective;
-      sum2 += f.objective * f.objective;
-      own += f.report.optimised_objective.value_or(f.objective);
-      violation += f.max_separation_violation;
-      worst = std::max(worst, f.max_separation_violation);
-      iterations += f.report.iterations;
-      seconds += f.report.plan_seconds > 0.0 ? f.report.plan_seconds : f.plan_seconds;
-      fallbacks += f.report.fallback.empty() ? 0 : 1;
-      converged += f.report.converged ? 1 : 0;
-    }
-    const double m = static_cast<double>(flown[i].size());
-    const double sd = m > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / m) / (m - 1))) : 0.0;
-    std::printf("| %s | %.4f (%.4f) | %.4f | %d | %.3g (%.3g) | %.0f | %.3g | %d |\n",
-                settings[i].label.c_str(), sum / m, sd, own / m, fallbacks, violation / m, worst,
-                iterations / m, seconds / m, converged);
-  }
+  const std::vector<std::vector<planners::FlownPlan>> flown =
+      FlySeeds("paper_fig5", settings, seeds);
+  PrintSummary(settings, flown);
   // The paper's claim, seed by seed: its VIM's own plan above each baseline's flown J.
   std::printf("\nSeeds where vim method=paper's own J (default caps) beats the baseline's:\n");
   for (std::size_t b = 3; b < settings.size(); ++b) {
@@ -397,18 +418,33 @@ void Paper(int seeds) {
   }
 }
 
+// Issue 19 item 2: the VIM methods side by side with their defaults, from greedy's start.
+void Methods(int seeds) {
+  const std::vector<Setting> settings = {
+      {"vim method=adjoint_lbfgs (default)", "vim", {}},
+      {"vim method=paper", "vim", {Param("method", "paper")}},
+      {"vim method=hamiltonian", "vim", {Param("method", "hamiltonian")}}};
+  for (const std::string scenario : {"paper_fig5", "paper_fig4"}) {
+    PrintSummary(settings, FlySeeds(scenario, settings, seeds));
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "paper") {
     Paper(argc > 2 ? std::atoi(argv[2]) : 20);
+  } else if (mode == "methods") {
+    Methods(argc > 2 ? std::atoi(argv[2]) : 20);
   } else if (mode == "growth") {
     Growth();
   } else if (mode == "figure" && argc > 2) {
     Figure(argv[2]);
   } else {
-    std::fprintf(stderr, "usage: bench_direct paper [SEEDS] | growth | figure DIR\n");
+    std::fprintf(stderr,
+                 "usage: bench_direct paper [SEEDS] | methods [SEEDS] | growth | figure DIR\n");
     return 2;
   }
   return 0;

@@ -6,6 +6,8 @@
 // Not a Google Benchmark; it prints tables:
 //   build/bin/bench_direct paper [SEEDS]   the paper's VIM, the default and the baselines on
 //                                          paper_fig5, flown (FlyPlan), seeds 1..SEEDS (20)
+//   build/bin/bench_direct methods [SEEDS] the VIM methods (adjoint_lbfgs, paper, hamiltonian)
+//                                          on paper_fig5 and paper_fig4, flown, seeds 1..SEEDS
 //   build/bin/bench_direct growth          CPU per iteration over n = 2, 5, 9 x K = 25, 50, 100
 //                                          and its fitted log-log slopes in n and in K
 //   build/bin/bench_direct figure DIR      J against CPU time at n = 5, K = 100, one run per
@@ -260,65 +262,133 @@ void Growth() {
 
 void Figure(const std::filesystem::path& dir) {
   const Case c(5, 100);
+  // Iteration caps, each a run of its own; 0: the method's defaults. VIM's cap is its first
+  // round's, so a capped run is not a prefix of the default one; a direct run converged before
+  // its cap ends its series.
+  const auto doubling = [](int last) {
+    std::vector<int> caps;
+    for (int cap = 1; cap <= last; cap *= 2) caps.push_back(cap);
+    return caps;
+  };
+  std::vector<int> vim_caps = doubling(256);
+  vim_caps.push_back(0);
+  std::vector<int> ipopt_caps = doubling(2048);
+  ipopt_caps.push_back(1000000);
   struct Series {
     Method method;
-    int last_cap;
+    std::vector<int> caps;
+    bool stop_when_converged;
   };
-  const std::vector<Series> series = {{kVimDefault, 300},
-                                      {kVimPaper, 300},
-                                      {{"direct Ipopt", Direct(false, 0)}, 2048},
-                                      {{"direct SLSQP", Direct(true, 0)}, 128}};
+  const std::vector<Series> series = {{kVimDefault, vim_caps, false},
+                                      {kVimPaper, vim_caps, false},
+                                      {{"direct Ipopt", Direct(false, 0)}, ipopt_caps, true},
+                                      {{"direct SLSQP", Direct(true, 0)}, doubling(32), true}};
   std::filesystem::create_directories(dir);
+  const double start_j = c.problem.Evaluate(c.guess, {}).coverage;
+  std::ofstream gp(dir / "j_vs_time.gp");
+  gp << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11' noenhanced\n"
+     << "set output 'j_vs_time.png'\n"
+     << "set datafile separator ','\n"
+     << "set logscale x\nset grid\nset key top left\n"
+     << "set xlabel 'CPU time of the optimiser (s)'\nset ylabel 'J on the planner grid'\n"
+     << "set title 'paper_fig5 model, n = 5, K = 100, seed 1, from greedy''s plan: one run per "
+        "iteration cap (open: FoVs overlap)'\n"
+     << "set yrange [0:*]\n"
+     << "plot " << start_j << " title 'start (greedy)' dt 2 lc rgb 'gray'";
+  for (std::size_t m = 0; m < series.size(); ++m) {
+    gp << ", \\\n  'j_vs_time.csv' index " << m
+       << " using 3:($5 <= 1e-3 ? $4 : 1/0) with points pt 7 lc " << m + 1 << " title '"
+       << series[m].method.name << "', '' index " << m
+       << " using 3:($5 > 1e-3 ? $4 : 1/0) with points pt 6 lc " << m + 1 << " notitle";
+  }
+  gp << "\n";
+  gp.close();
   std::ofstream csv(dir / "j_vs_time.csv");
   csv << "# method, iteration cap, CPU s, J (planner grid), max violation (m^2), iterations\n";
-  const double start_j = c.problem.Evaluate(c.guess, {}).coverage;
   std::printf("start (greedy): J %.4f\n", start_j);
   for (const Series& s : series) {
     csv << "# " << s.method.name << "\n";
-    for (int cap = 1; cap <= s.last_cap; cap *= 2) {
+    for (const int cap : s.caps) {
       const Outcome o = s.method.run(c, cap, 1e9);
       csv << '"' << s.method.name << "\"," << cap << ',' << o.cpu_seconds << ',' << o.j << ','
-          << o.violation << ',' << o.iterations << '\n';
+          << o.violation << ',' << o.iterations << std::endl;  // a stopped run keeps its rows
       std::printf("%s cap %d: CPU %.4g s, J %.4f, violation %.3g, %d iterations, %s\n",
                   s.method.name.c_str(), cap, o.cpu_seconds, o.j, o.violation, o.iterations,
                   o.status.c_str());
       std::fflush(stdout);
-      if (o.converged) break;  // stopped by its own test before the cap
+      if (s.stop_when_converged && o.converged) break;
     }
     csv << "\n\n";  // a gnuplot data block per method
   }
   csv.close();
-  std::ofstream gp(dir / "j_vs_time.gp");
-  gp << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
-     << "set output 'j_vs_time.png'\n"
-     << "set datafile separator ','\n"
-     << "set logscale x\nset grid\nset key bottom right\n"
-     << "set xlabel 'CPU time of the optimiser (s)'\nset ylabel 'J on the planner grid'\n"
-     << "set title 'paper\\_fig5 model, n = 5, K = 100, seed 1, from greedy''s plan (one run per "
-        "iteration cap; open: FoVs overlap)'\n"
-     << "set yrange [0:*]\n"
-     << "plot " << start_j << " title 'start (greedy)' dt 2 lc rgb 'gray'";
-  for (std::size_t m = 0; m < series.size(); ++m) {
-    gp << ", \\\n  'j_vs_time.csv' index " << m << " using 3:4 with lines lc " << m + 1
-       << " title '" << series[m].method.name << "'"
-       << ", '' index " << m << " using 3:($5 <= 1e-3 ? $4 : 1/0) with points pt 7 lc " << m + 1
-       << " notitle, '' index " << m << " using 3:($5 > 1e-3 ? $4 : 1/0) with points pt 6 lc "
-       << m + 1 << " notitle";
-  }
-  gp << "\n";
-  gp.close();
   const std::string command = "cd '" + dir.string() + "' && gnuplot j_vs_time.gp";
   if (std::system(command.c_str()) != 0) std::printf("gnuplot failed: %s\n", command.c_str());
 }
 
-void Paper(int seeds) {
-  const sim::Scenario base =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+struct Setting {
+  std::string label, planner;
+  std::vector<sim::PlannerParam> params;
+};
+
+// Every setting flown (FlyPlan) on seeds 1..seeds of one scenario, the belief precomputed once;
+// prints the J of each seed, "(start)" where the fallback flew the start.
+std::vector<std::vector<planners::FlownPlan>> FlySeeds(const std::string& scenario_name,
+                                                       const std::vector<Setting>& settings,
+                                                       int seeds) {
+  const sim::Scenario base = sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) +
+                                                   "/scenarios/" + scenario_name + ".yaml");
   const planners::PlanningContext context(base);
-  struct Setting {
-    std::string label, planner;
-    std::vector<sim::PlannerParam> params;
-  };
+  std::vector<std::vector<planners::FlownPlan>> flown(settings.size());
+  std::printf("%s\n\n| seed |", scenario_name.c_str());
+  for (const Setting& s : settings) std::printf(" %s |", s.label.c_str());
+  std::printf("\n|---:|%s\n", std::string(settings.size() * 5, '-').c_str());
+  for (int seed = 1; seed <= seeds; ++seed) {
+    sim::Scenario condition = base;
+    condition.seed = static_cast<std::uint64_t>(seed);
+    std::printf("| %d |", seed);
+    for (std::size_t i = 0; i < settings.size(); ++i) {
+      flown[i].push_back(Fly(context, condition, settings[i].planner, settings[i].params));
+      const planners::FlownPlan& f = flown[i].back();
+      std::printf(" %.4f%s |", f.objective, f.report.fallback.empty() ? "" : " (start)");
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  return flown;
+}
+
+void PrintSummary(const std::vector<Setting>& settings,
+                  const std::vector<std::vector<planners::FlownPlan>>& flown) {
+  std::printf(
+      "\n| planner | J mean (SD) | own J mean | flew its start | flown violation "
+      "mean (max), m^2 | imposed violation max, m^2 | iterations mean | plan s mean | "
+      "converged |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    double sum = 0, sum2 = 0, own = 0, violation = 0, worst = 0, imposed = 0, iterations = 0,
+           seconds = 0;
+    int fallbacks = 0, converged = 0;
+    for (const planners::FlownPlan& f : flown[i]) {
+      sum += f.objective;
+      sum2 += f.objective * f.objective;
+      own += f.report.optimised_objective.value_or(f.objective);
+      violation += f.max_separation_violation;
+      worst = std::max(worst, f.max_separation_violation);
+      imposed = std::max(imposed, f.report.max_constraint_violation);
+      iterations += f.report.iterations;
+      seconds += f.report.plan_seconds > 0.0 ? f.report.plan_seconds : f.plan_seconds;
+      fallbacks += f.report.fallback.empty() ? 0 : 1;
+      converged += f.report.converged ? 1 : 0;
+    }
+    const double m = static_cast<double>(flown[i].size());
+    const double sd = m > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / m) / (m - 1))) : 0.0;
+    std::printf("| %s | %.4f (%.4f) | %.4f | %d | %.3g (%.3g) | %.3g | %.0f | %.3g | %d |\n",
+                settings[i].label.c_str(), sum / m, sd, own / m, fallbacks, violation / m, worst,
+                imposed, iterations / m, seconds / m, converged);
+  }
+}
+
+void Paper(int seeds) {
   const std::vector<Setting> settings = {
       {"vim (default: adjoint_lbfgs)", "vim", {}},
       {"vim method=paper", "vim", {Param("method", "paper")}},
@@ -334,46 +404,9 @@ void Paper(int seeds) {
       {"greedy", "greedy", {}},
       {"grid", "grid", {}},
       {"random", "random", {}}};
-  std::vector<std::vector<planners::FlownPlan>> flown(settings.size());
-  std::printf("| seed |");
-  for (const Setting& s : settings) std::printf(" %s |", s.label.c_str());
-  std::printf("\n|---:|%s\n", std::string(settings.size() * 5, '-').c_str());
-  for (int seed = 1; seed <= seeds; ++seed) {
-    sim::Scenario condition = base;
-    condition.seed = static_cast<std::uint64_t>(seed);
-    std::printf("| %d |", seed);
-    for (std::size_t i = 0; i < settings.size(); ++i) {
-      flown[i].push_back(Fly(context, condition, settings[i].planner, settings[i].params));
-      const planners::FlownPlan& f = flown[i].back();
-      std::printf(" %.4f%s |", f.objective, f.report.fallback.empty() ? "" : " (start)");
-    }
-    std::printf("\n");
-    std::fflush(stdout);
-  }
-  std::printf(
-      "\n| planner | J mean (SD) | own J mean | flew its start | flown violation "
-      "mean (max), m^2 | iterations mean | plan s mean | converged |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (std::size_t i = 0; i < settings.size(); ++i) {
-    double sum = 0, sum2 = 0, own = 0, violation = 0, worst = 0, iterations = 0, seconds = 0;
-    int fallbacks = 0, converged = 0;
-    for (const planners::FlownPlan& f : flown[i]) {
-      sum += f.objective;
-      sum2 += f.objective * f.objective;
-      own += f.report.optimised_objective.value_or(f.objective);
-      violation += f.max_separation_violation;
-      worst = std::max(worst, f.max_separation_violation);
-      iterations += f.report.iterations;
-      seconds += f.report.plan_seconds > 0.0 ? f.report.plan_seconds : f.plan_seconds;
-      fallbacks += f.report.fallback.empty() ? 0 : 1;
-      converged += f.report.converged ? 1 : 0;
-    }
-    const double m = static_cast<double>(flown[i].size());
-    const double sd = m > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / m) / (m - 1))) : 0.0;
-    std::printf("| %s | %.4f (%.4f) | %.4f | %d | %.3g (%.3g) | %.0f | %.3g | %d |\n",
-                settings[i].label.c_str(), sum / m, sd, own / m, fallbacks, violation / m, worst,
-                iterations / m, seconds / m, converged);
-  }
+  const std::vector<std::vector<planners::FlownPlan>> flown =
+      FlySeeds("paper_fig5", settings, seeds);
+  PrintSummary(settings, flown);
   // The paper's claim, seed by seed: its VIM's own plan above each baseline's flown J.
   std::printf("\nSeeds where vim method=paper's own J (default caps) beats the baseline's:\n");
   for (std::size_t b = 3; b < settings.size(); ++b) {
@@ -385,18 +418,33 @@ void Paper(int seeds) {
   }
 }
 
+// Issue 19 item 2: the VIM methods side by side with their defaults, from greedy's start.
+void Methods(int seeds) {
+  const std::vector<Setting> settings = {
+      {"vim method=adjoint_lbfgs (default)", "vim", {}},
+      {"vim method=paper", "vim", {Param("method", "paper")}},
+      {"vim method=hamiltonian", "vim", {Param("method", "hamiltonian")}}};
+  for (const std::string scenario : {"paper_fig5", "paper_fig4"}) {
+    PrintSummary(settings, FlySeeds(scenario, settings, seeds));
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "paper") {
     Paper(argc > 2 ? std::atoi(argv[2]) : 20);
+  } else if (mode == "methods") {
+    Methods(argc > 2 ? std::atoi(argv[2]) : 20);
   } else if (mode == "growth") {
     Growth();
   } else if (mode == "figure" && argc > 2) {
     Figure(argv[2]);
   } else {
-    std::fprintf(stderr, "usage: bench_direct paper [SEEDS] | growth | figure DIR\n");
+    std::fprintf(stderr,
+                 "usage: bench_direct paper [SEEDS] | methods [SEEDS] | growth | figure DIR\n");
     return 2;
   }
   return 0;

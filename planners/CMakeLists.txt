@@ -8,6 +8,7 @@ add_library(trackcover_planners
   src/builtin_planners.cpp
   src/sites/assignment.cpp
   src/sites/site_tracking.cpp
+  src/sites/separation_keeper.cpp
   src/sites/site_planner.cpp
   src/sites/grid_planner.cpp
   src/sites/random_planner.cpp
@@ -16,6 +17,7 @@ add_library(trackcover_planners
   src/greedy/greedy_placement.cpp
   src/greedy/greedy_planner.cpp
   src/optimal_control/control_problem.cpp
+  src/optimal_control/work_split.cpp
   src/optimal_control/plan_tracker.cpp
   src/optimal_control/optimal_control_planner.cpp
   src/optimal_control/box_quasi_newton.cpp

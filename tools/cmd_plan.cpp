@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "trackcover/eval/plan_report.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/preflight.hpp"
@@ -41,9 +42,11 @@ void RunCommand(const PlanOptions& options) {
   CheckOutputDirectory(out, options.force, "--out", kPlanFiles);
 
   const auto start = std::chrono::steady_clock::now();
-  const planners::PlanningContext context(scenario, options.threads);
+  PlanProgressLine progress("plan " + scenario.name + " / " + scenario.planner.name);
+  const planners::PlanningContext context(scenario, options.threads, progress.Sink());
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
   const planners::FlownPlan flown = planners::FlyPlan(context, *planner, scenario);
+  progress.Finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -27,13 +27,18 @@ void RunCommand(const RunOptions& options) {
   CheckOutputDirectory(out, options.force, "--out", sim::MissionOutputFiles());
   // Bad render options, and a video or frames where another output goes, exit 2 before it too.
   CheckVideoRequest(options.video, scenario, out, sim::MissionOutputFiles());
-  const planners::PlanningContext context(scenario);
+  // The plan is made in the mission's first step (the planner's Setup): its line comes first.
+  PlanProgressLine plan_progress("plan " + scenario.name + " / " + scenario.planner.name);
+  const planners::PlanningContext context(scenario, 1, plan_progress.Sink());
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
 
   sim::MissionOptions mission_options;
   mission_options.num_targets = options.targets;
   ProgressBar progress("run " + scenario.name + " / " + scenario.planner.name);
-  mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
+  mission_options.on_step = [&](int done, int total) {
+    plan_progress.Finish();
+    progress.Update(done, total);
+  };
   const sim::MissionRecord record =
       sim::RunMission(scenario, *planner, scenario.seed, mission_options);
   sim::MadeFolders made =

@@ -15,15 +15,19 @@ PlannerRegistry BuiltinPlanners() {
   PlannerEntry random = RandomPlannerEntry();
   PlannerEntry potential = PotentialPlannerEntry();
   PlannerEntry greedy = GreedyPlannerEntry();
-  // `init` choices in this order, greedy (the default) first.
-  const std::vector<PlannerEntry> init_planners = {greedy, grid, random, potential};
+  // `init` choices in this order, greedy (the default) first. The optimal-control planners start
+  // from greedy's sites driven to straight (transit=direct): they arrive soonest, and the
+  // optimiser keeps the FoVs apart.
+  const std::vector<PlannerEntry> init_planners = {GreedyPlannerEntry("direct"), grid, random,
+                                                   potential};
   PlannerRegistry registry;
   registry.Add(std::move(grid));
   registry.Add(std::move(random));
   registry.Add(std::move(potential));
   registry.Add(std::move(greedy));
-  registry.Add(VimPlannerEntry(init_planners));
-  registry.Add(DirectPlannerEntry(init_planners));
+  // ... and greedy with its FoVs kept apart on the way is the fallback.
+  registry.Add(VimPlannerEntry(init_planners, GreedyPlannerEntry()));
+  registry.Add(DirectPlannerEntry(init_planners, GreedyPlannerEntry()));
   return registry;
 }
 

@@ -8,8 +8,9 @@
 
 namespace trackcover::planners {
 
-PlanningContext::PlanningContext(const sim::Scenario& scenario, int threads)
-    : scenario_(scenario), threads_(threads) {}
+PlanningContext::PlanningContext(const sim::Scenario& scenario, int threads,
+                                 PlanProgressSink progress)
+    : scenario_(scenario), threads_(threads), progress_(std::move(progress)) {}
 
 const sim::CoverageModel& PlanningContext::Coverage() const {
   std::call_once(coverage_once_, [this] {

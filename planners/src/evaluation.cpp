@@ -8,27 +8,65 @@
 
 namespace trackcover::planners {
 
-double MaxSeparationViolation(const std::vector<Eigen::Vector2d>& positions,
-                              const std::vector<double>& radii) {
+namespace {
+
+// Calls f(i, l, violation) for every pair of `positions` closer than r_i + r_l, by a sweep over
+// x; violation = (r_i + r_l)^2 - ||s_i - s_l||^2 > 0.
+template <typename F>
+void ForOverlappingPairs(const std::vector<Eigen::Vector2d>& positions,
+                         const std::vector<double>& radii, F&& f) {
   const int n = static_cast<int>(positions.size());
-  if (n < 2) return 0.0;
+  if (n < 2) return;
   const double r_max = *std::max_element(radii.begin(), radii.end());
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return positions[a].x() < positions[b].x() || (positions[a].x() == positions[b].x() && a < b);
   });
-  double worst = 0.0;
   for (int a = 0; a < n; ++a) {
     const int i = order[a];
     for (int b = a + 1; b < n; ++b) {
       const int l = order[b];
       if (positions[l].x() - positions[i].x() > 2.0 * r_max) break;
       const double reach = radii[i] + radii[l];
-      worst = std::max(worst, reach * reach - (positions[i] - positions[l]).squaredNorm());
+      const double violation = reach * reach - (positions[i] - positions[l]).squaredNorm();
+      if (violation > 0.0) f(std::min(i, l), std::max(i, l), violation);
     }
   }
+}
+
+}  // namespace
+
+double MaxSeparationViolation(const std::vector<Eigen::Vector2d>& positions,
+                              const std::vector<double>& radii) {
+  double worst = 0.0;
+  ForOverlappingPairs(positions, radii,
+                      [&](int, int, double violation) { worst = std::max(worst, violation); });
   return worst;
+}
+
+SeparationOnceApart SeparationViolationOnceApart(
+    const std::vector<std::vector<Eigen::Vector2d>>& positions, const std::vector<double>& radii) {
+  SeparationOnceApart result;
+  if (positions.empty()) return result;
+  // The pairs overlapping at the start that have not parted yet, sorted.
+  std::vector<std::pair<int, int>> unparted;
+  ForOverlappingPairs(positions.front(), radii,
+                      [&](int i, int l, double) { unparted.emplace_back(i, l); });
+  std::sort(unparted.begin(), unparted.end());
+  for (std::size_t k = 1; k < positions.size(); ++k) {
+    const std::vector<Eigen::Vector2d>& row = positions[k];
+    std::erase_if(unparted, [&](const std::pair<int, int>& pair) {
+      const double reach = radii[pair.first] + radii[pair.second];
+      return (row[pair.first] - row[pair.second]).squaredNorm() >= reach * reach;
+    });
+    ForOverlappingPairs(row, radii, [&](int i, int l, double violation) {
+      if (std::binary_search(unparted.begin(), unparted.end(), std::pair(i, l))) return;
+      result.violation = std::max(result.violation, violation);
+    });
+  }
+  result.pairs_never_apart = static_cast<int>(unparted.size());
+  return result;
 }
 
 FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
@@ -68,6 +106,9 @@ FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
     flown.max_separation_violation =
         std::max(flown.max_separation_violation, MaxSeparationViolation(flown.positions[k], radii));
   }
+  const SeparationOnceApart once_apart = SeparationViolationOnceApart(flown.positions, radii);
+  flown.separation_violation_once_apart = once_apart.violation;
+  flown.pairs_never_apart = once_apart.pairs_never_apart;
   return flown;
 }
 

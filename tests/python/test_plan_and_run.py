@@ -20,8 +20,10 @@ def test_plan_equals_the_cli(fig5, cli, source, tmp_path):
                     "greedy", "--seed", "4", "--out", str(tmp_path / "p")], check=True,
                    capture_output=True)
     ref = json.loads((tmp_path / "p" / "plan.json").read_text())
-    for key in ("objective", "iterations", "converged", "max_constraint_violation",
-                "flown_max_separation_violation", "contact_events", "objective_history"):
+    for key in ("objective", "iterations", "converged", "fallback",
+                "imposed_separation_violation_m2", "flown_separation_violation_m2",
+                "flown_separation_violation_once_apart_m2", "flown_pairs_never_apart",
+                "contact_events", "objective_history"):
         assert r.report[key] == ref[key], key
     with open(tmp_path / "p" / "trajectories.csv") as f:
         rows = list(csv.DictReader(f))

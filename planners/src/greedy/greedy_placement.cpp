@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 
 namespace trackcover::planners {
 namespace {
@@ -43,6 +44,7 @@ GreedyPrecomputation::GreedyPrecomputation(const sim::FastCoverage& world_steps,
       candidates_.emplace_back(x, y);
     }
   }
+  for (double x = region_.x_min + 0.5 * h; x < region_.x_max; x += h) ++candidate_columns_;
   double min_fov = std::numeric_limits<double>::infinity();
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     if (std::find(radii_.begin(), radii_.end(), sensor.fov_radius) == radii_.end()) {
@@ -157,8 +159,9 @@ int GreedyPrecomputation::FirstStep(const Kind& kind, const Eigen::Vector2d& sta
   return std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
 }
 
-GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
-                                            const std::vector<Eigen::Vector2d>& starts) const {
+GreedyPlacement GreedyPrecomputation::Place(
+    const sim::Scenario& scenario, const std::vector<Eigen::Vector2d>& starts,
+    const std::function<void(int placed, double objective)>& on_site) const {
   const int n = scenario.NumSensors();
   if (static_cast<int>(starts.size()) != n) {
     throw std::invalid_argument("greedy: one start per sensor is required");
@@ -176,10 +179,33 @@ GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
   std::vector<double> clearance(candidates_.size(), inf);
   std::vector<char> in_range(candidates_.size(), 1);
 
+  // Placed sites by square cell as wide as the largest separation, for the feasibility test
+  // when no range has to be checked against every site.
+  const double max_radius = *std::max_element(radii_.begin(), radii_.end());
+  const double cell = 2.0 * max_radius;
+  std::unordered_map<long long, std::vector<int>> placed_cells;
+  const auto cell_of = [&](double x, double y) {
+    return std::pair(static_cast<long long>(std::floor(x / cell)),
+                     static_cast<long long>(std::floor(y / cell)));
+  };
+  const auto cell_key = [](long long cx, long long cy) { return (cx << 32) ^ (cy & 0xffffffffLL); };
   auto feasible = [&](const Eigen::Vector2d& s, double r, double hull) {
     if (s.x() < region_.x_min + hull || s.x() > region_.x_max - hull ||
         s.y() < region_.y_min + hull || s.y() > region_.y_max - hull) {
       return false;
+    }
+    if (!(range < inf)) {
+      const auto [cx, cy] = cell_of(s.x(), s.y());
+      for (long long y = cy - 1; y <= cy + 1; ++y) {
+        for (long long x = cx - 1; x <= cx + 1; ++x) {
+          const auto it = placed_cells.find(cell_key(x, y));
+          if (it == placed_cells.end()) continue;
+          for (const int l : it->second) {
+            if ((s - placement.sites[l]).norm() < r + placed_radii[l]) return false;
+          }
+        }
+      }
+      return true;
     }
     bool reachable = placement.sites.empty();
     for (std::size_t l = 0; l < placement.sites.size(); ++l) {
@@ -190,33 +216,67 @@ GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
     return reachable;
   };
 
+  // A vehicle's best (value, candidate) alone: the largest value over the candidates still
+  // free for it, the first candidate in index order among equal ones (-1, -1: none is free).
+  // A candidate closed for a radius stays closed: per radius, the scan order with closed
+  // candidates skipped, open[p] leading from position p towards the next one not known closed
+  // (path-halving, so each closed candidate is stepped over about once).
+  std::vector<std::vector<int>> open(radii_.size());
+  for (std::size_t ri = 0; ri < radii_.size(); ++ri) {
+    open[ri].resize(by_total_[ri].size() + 1);
+    std::iota(open[ri].begin(), open[ri].end(), 0);
+  }
+  const auto next_open = [&](int ri, int p) {
+    std::vector<int>& next = open[ri];
+    while (next[p] != p) p = next[p] = next[next[p]];
+    return p;
+  };
+  const auto best_alone = [&](int v) {
+    const int ri = kinds[v].radius;
+    const double r = radii_[ri];
+    const std::vector<double>& totals = column_totals_[ri];
+    const std::vector<int>& order = by_total_[ri];
+    const int count = static_cast<int>(order.size());
+    std::pair<double, int> best(-1.0, -1);
+    for (int p = next_open(ri, 0); p < count; p = next_open(ri, p + 1)) {
+      const int c = order[p];
+      if (totals[c] < best.first) break;  // this and every later one cannot reach the best
+      if (clearance[c] < r) {
+        open[ri][p] = p + 1;
+        continue;
+      }
+      if (!in_range[c]) continue;
+      const double value = ColumnValue(ri, c, FirstStep(kinds[v], starts[v], candidates_[c]));
+      if (value > best.first || (value == best.first && c < best.second)) best = {value, c};
+    }
+    return best;
+  };
+  // With every free vehicle a taker (kArrival) and no range to keep, candidates only ever close,
+  // so a vehicle's best stays its best until its candidate closes: kept per vehicle, recomputed
+  // then. Otherwise (kHorizon's one taker per round, or a range that opens candidates) each
+  // round scans afresh.
+  const bool keep_bests = arrival && !(range < inf);
+  std::vector<std::pair<double, int>> bests(n, {-1.0, -1});
+  std::vector<char> stale(n, 1);
+
   double total = 0.0;
   for (int round = 0; round < n; ++round) {
     // Who may take this site: any free vehicle (kArrival), or sensor `round` (kHorizon).
-    std::vector<int> takers;
-    for (int v = 0; v < n; ++v) {
-      if (arrival ? free[v] != 0 : v == round) takers.push_back(v);
-    }
+    // The best value's first (vehicle, candidate) in index order, as a scan in that order would
+    // keep: the same sites whatever order the candidates are visited in.
     double best_value = -1.0;
-    int best_vehicle = takers.front();
+    int best_vehicle = -1;
     int best_candidate = -1;
-    for (int v : takers) {
-      const int ri = kinds[v].radius;
-      const double r = radii_[ri];
-      const std::vector<double>& totals = column_totals_[ri];
-      for (const int c : by_total_[ri]) {
-        if (totals[c] < best_value) break;  // this and every later one cannot reach the best
-        if (clearance[c] < r || !in_range[c]) continue;
-        const int first = FirstStep(kinds[v], starts[v], candidates_[c]);
-        const double value = ColumnValue(ri, c, first);
-        // The best value's first (vehicle, candidate) in index order, as a scan in that
-        // order would keep: the same sites whatever order the candidates are visited in.
-        if (value > best_value ||
-            (value == best_value && std::pair(v, c) < std::pair(best_vehicle, best_candidate))) {
-          best_value = value;
-          best_vehicle = v;
-          best_candidate = c;
-        }
+    for (int v = 0; v < n; ++v) {
+      if (arrival ? free[v] == 0 : v != round) continue;
+      if (!keep_bests || stale[v]) {
+        bests[v] = best_alone(v);
+        stale[v] = 0;
+      }
+      if (best_vehicle < 0 || bests[v].first > best_value) {
+        best_value = bests[v].first;
+        best_vehicle = v;
+        best_candidate = bests[v].second;
       }
     }
     const Kind& kind = kinds[best_vehicle];
@@ -260,10 +320,40 @@ GreedyPlacement GreedyPrecomputation::Place(const sim::Scenario& scenario,
     free[best_vehicle] = 0;
     total += value;
     placement.objective.push_back(total / steps_);
-    for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    if (on_site) on_site(round + 1, placement.objective.back());
+    const auto [site_cx, site_cy] = cell_of(site.x(), site.y());
+    placed_cells[cell_key(site_cx, site_cy)].push_back(static_cast<int>(placement.sites.size()) -
+                                                       1);
+    const auto update = [&](std::size_t c) {
       const double d = (candidates_[c] - site).norm();
       clearance[c] = std::min(clearance[c], d - r);
       in_range[c] = (round == 0 ? d <= range : in_range[c] || d <= range) ? 1 : 0;
+    };
+    if (range < inf) {
+      for (std::size_t c = 0; c < candidates_.size(); ++c) update(c);
+    } else {
+      // Only a clearance below the largest radius can close a candidate, and every candidate
+      // stays in range: the candidates within r + max_radius of the site are all that change.
+      const double reach = r + max_radius;
+      const double h = options_.grid_spacing;
+      const int columns = candidate_columns_;
+      const int rows = static_cast<int>(candidates_.size()) / columns;
+      const int x_first =
+          std::max(0, static_cast<int>(std::floor((site.x() - reach - region_.x_min) / h)) - 1);
+      const int x_last = std::min(
+          columns - 1, static_cast<int>(std::ceil((site.x() + reach - region_.x_min) / h)) + 1);
+      const int y_first =
+          std::max(0, static_cast<int>(std::floor((site.y() - reach - region_.y_min) / h)) - 1);
+      const int y_last = std::min(
+          rows - 1, static_cast<int>(std::ceil((site.y() + reach - region_.y_min) / h)) + 1);
+      for (int iy = y_first; iy <= y_last; ++iy) {
+        for (int ix = x_first; ix <= x_last; ++ix)
+          update(static_cast<std::size_t>(iy) * columns + ix);
+      }
+    }
+    for (int v = 0; v < n; ++v) {
+      const int c = bests[v].second;
+      if (free[v] && c >= 0 && clearance[c] < radii_[kinds[v].radius]) stale[v] = 1;
     }
   }
   return placement;

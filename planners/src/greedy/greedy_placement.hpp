@@ -10,6 +10,7 @@
 // time-integrated P_d column whatever the others are; the separation constraint is what makes
 // that sum a probability (disjoint disks, READING-NOTES item 4), and it is enforced.
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "greedy/arrival_table.hpp"
@@ -49,8 +50,10 @@ class GreedyPrecomputation {
   // Sites for `scenario`'s sensors from `starts`: the scenario may differ from the one given
   // to the constructor only in its seed and in which of the precomputed sensor kinds (FoV
   // radius, dynamics) it holds, and how many.
-  GreedyPlacement Place(const sim::Scenario& scenario,
-                        const std::vector<Eigen::Vector2d>& starts) const;
+  // on_site (when given) hears of every placement: sites placed so far and their J.
+  GreedyPlacement Place(
+      const sim::Scenario& scenario, const std::vector<Eigen::Vector2d>& starts,
+      const std::function<void(int placed, double objective)>& on_site = {}) const;
 
  private:
   struct Column {
@@ -72,9 +75,10 @@ class GreedyPrecomputation {
   GreedyOptions options_;
   sim::Region region_;
   double time_step_ = 0.1;
-  int steps_ = 0;   // K
-  int stride_ = 1;  // world steps per column block
-  std::vector<Eigen::Vector2d> candidates_;
+  int steps_ = 0;                             // K
+  int stride_ = 1;                            // world steps per column block
+  std::vector<Eigen::Vector2d> candidates_;   // row-major: y outer, x inner
+  int candidate_columns_ = 0;                 // candidates per row
   std::vector<double> radii_;                 // distinct FoV radii
   std::vector<std::vector<Column>> columns_;  // [radius][candidate]
   // columns_[radius][candidate].tail.front(), contiguous, and the candidates by it, largest

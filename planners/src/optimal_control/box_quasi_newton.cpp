@@ -169,7 +169,10 @@ BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, do
     g = g_new;
     fx = f_new;
     result.history.push_back(fx);
-    if (settings.on_iteration) settings.on_iteration(moved);
+    if (settings.on_iteration && !settings.on_iteration(moved)) {
+      result.stopped = true;
+      break;
+    }
     quiet_iterations = change < settings.tolerance_f ? quiet_iterations + 1 : 0;
     if (quiet_iterations >= 3 || moved < settings.tolerance_step) {
       result.converged = true;

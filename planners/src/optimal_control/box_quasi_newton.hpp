@@ -19,8 +19,9 @@ struct BoxQuasiNewtonSettings {
   double tolerance_f = 1e-7;     // stop when |f change| / |f| stays below this for 3 iterations
   double tolerance_step = 1e-6;  // ... or when a step moves no variable by more than this
   // Called after every accepted iteration with the largest variable change; the objective's
-  // last evaluation was at the accepted point.
-  std::function<void(double largest_change)> on_iteration;
+  // last evaluation was at the accepted point. Returning false ends the minimisation there
+  // (not converged, `stopped`).
+  std::function<bool(double largest_change)> on_iteration;
 };
 
 struct BoxQuasiNewtonResult {
@@ -29,6 +30,7 @@ struct BoxQuasiNewtonResult {
   int iterations = 0;
   int evaluations = 0;
   bool converged = false;
+  bool stopped = false;         // on_iteration asked to stop
   std::vector<double> history;  // f after every accepted iteration (non-increasing)
 };
 

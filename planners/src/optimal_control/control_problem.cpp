@@ -3,7 +3,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -58,26 +60,49 @@ void ControlProblem::Discretise() {
 void ControlProblem::BuildRamps() {
   // Pairs that start too close part at half the rate the dynamics surely allow: the distance a
   // vehicle covers in time t from rest is at least the smallest singular value of the position
-  // rows of B_d(t) (any unit direction fits the box).
+  // rows of B_d(t) (any unit direction fits the box). A vehicle cannot flee several partners at
+  // that rate at once: in a cluster of m vehicles that start too close (linked by such pairs),
+  // each pair parts at 1/(m - 1) of it, which a chain spreading from its middle, or a star from
+  // its centre, meets with every vehicle at half its reach.
   const double fine_dt = dt_ / substeps_;
-  auto reach = [&](int i, double t) {
-    const sim::DiscreteDynamics d = sim::Discretize(dynamics_[i], t);
-    return Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff();
+  const int rows = steps_ * substeps_;
+  std::vector<std::vector<double>> reach(n_);  // per vehicle and row, filled as far as needed
+  auto reach_at = [&](int i, int m) {
+    while (static_cast<int>(reach[i].size()) <= m) {
+      const double t = (static_cast<double>(reach[i].size()) + 1) * fine_dt;
+      const sim::DiscreteDynamics d = sim::Discretize(dynamics_[i], t);
+      reach[i].push_back(
+          Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff());
+    }
+    return reach[i][m];
   };
+  std::vector<std::pair<int, int>> close;
   for (int i = 0; i < n_; ++i) {
     for (int l = i + 1; l < n_; ++l) {
       const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
-      const double full = radii_[i] + radii_[l];
-      if (start >= full) continue;
-      std::vector<double>& ramp = ramps_[static_cast<std::uint64_t>(i) * n_ + l];
-      for (int m = 0; m < steps_ * substeps_; ++m) {
-        const double t = (m + 1) * fine_dt;
-        const double required = start + 0.5 * (reach(i, t) + reach(l, t));
-        if (required >= full) break;
-        ramp.push_back(required);
-      }
-      ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
+      if (start < radii_[i] + radii_[l]) close.emplace_back(i, l);
     }
+  }
+  std::vector<int> parent(n_);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [i, l] : close) parent[root(i)] = root(l);
+  std::vector<int> cluster_size(n_, 0);
+  for (int i = 0; i < n_; ++i) ++cluster_size[root(i)];
+  for (const auto& [i, l] : close) {
+    const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
+    const double full = radii_[i] + radii_[l];
+    const double rate = 0.5 / std::max(1, cluster_size[root(i)] - 1);
+    std::vector<double>& ramp = ramps_[static_cast<std::uint64_t>(i) * n_ + l];
+    for (int m = 0; m < rows; ++m) {
+      const double required = start + rate * (reach_at(i, m) + reach_at(l, m));
+      if (required >= full) break;
+      ramp.push_back(required);
+    }
+    ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
   }
 }
 
@@ -218,20 +243,25 @@ class RowPairMarks {
   std::vector<std::uint64_t> bits_;
 };
 
-void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
-  fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
-  for (int i = 0; i < n_; ++i) {
+void ControlProblem::RolloutVehicles(const ControlPlan& u, int first, int last,
+                                     Eigen::Vector2d* fine) const {
+  for (int i = first; i < last; ++i) {
     switch (discrete_[i].ad.rows()) {
       case 2:
-        RolloutVehicle<2>(initial_[i], partial_[i], u, i, n_, fine.data());
+        RolloutVehicle<2>(initial_[i], partial_[i], u, i, n_, fine);
         break;
       case 4:
-        RolloutVehicle<4>(initial_[i], partial_[i], u, i, n_, fine.data());
+        RolloutVehicle<4>(initial_[i], partial_[i], u, i, n_, fine);
         break;
       default:
-        RolloutVehicle<Eigen::Dynamic>(initial_[i], partial_[i], u, i, n_, fine.data());
+        RolloutVehicle<Eigen::Dynamic>(initial_[i], partial_[i], u, i, n_, fine);
     }
   }
+}
+
+void ControlProblem::FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const {
+  fine.resize(static_cast<std::size_t>(steps_) * substeps_ * n_);
+  RolloutVehicles(u, 0, n_, fine.data());
 }
 
 sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
@@ -325,69 +355,136 @@ double ControlProblem::MaxViolation(const ControlPlan& u) const {
   return worst;
 }
 
+// What one part of an evaluation keeps between calls: its sweep, its multiplier marks, and the
+// terms whose sums must come out in the one-thread order.
+struct ControlProblem::PartScratch {
+  explicit PartScratch(int n) : marks(n) {}
+  Sweep sweep;
+  RowPairMarks marks;
+  std::vector<double> penalty_terms;  // in the order the one-thread evaluation adds them
+  double max_violation = 0.0;
+};
+
+void ControlProblem::SplitEvaluations(std::shared_ptr<WorkSplit> split) {
+  split_ = std::move(split);
+}
+
+void ControlProblem::RunParts(const std::function<void(int part, int parts)>& job) const {
+  if (!split_ || split_->Parts() == 1) {
+    job(0, 1);
+    return;
+  }
+  const int parts = split_->Parts();
+  split_->Run([&](int part) { job(part, parts); });
+}
+
 ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMultipliers& mult,
                                       ControlPlan* grad, ControlPlan* costate_b) const {
-  std::vector<Eigen::Vector2d>& fine = scratch_positions_;
-  FlatRollout(u, fine);
-  auto at = [&](int m, int i) -> const Eigen::Vector2d& { return fine[m * n_ + i]; };
   const int h = substeps_;
   const int rows = steps_ * h;
   const double inv_k = 1.0 / steps_;
   const bool want_grad = grad || costate_b;
-  ProblemValue value;
+  const bool penalised = mult.rho > 0.0;
+  const auto share = [](int count, int part, int parts) {
+    return std::pair(static_cast<int>(static_cast<long long>(count) * part / parts),
+                     static_cast<int>(static_cast<long long>(count) * (part + 1) / parts));
+  };
+  std::vector<Eigen::Vector2d>& fine = scratch_positions_;
+  fine.resize(static_cast<std::size_t>(rows) * n_);
+  RunParts([&](int part, int parts) {
+    const auto [first, last] = share(n_, part, parts);
+    RolloutVehicles(u, first, last, fine.data());
+  });
+  auto at = [&](int m, int i) -> const Eigen::Vector2d& { return fine[m * n_ + i]; };
   // dPhi/ds_i at every separation time (row m = k h + j); the coverage terms sit on the rows
   // j = h - 1, the interval ends t_{k+1}.
   std::vector<Eigen::Vector2d>& g = scratch_gradient_;
-  g.clear();
-  if (want_grad) g.resize(static_cast<std::size_t>(rows) * n_, Eigen::Vector2d::Zero());
-  // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin of
-  // touching, plus every pair that still carries a multiplier. Weighted like a coverage term.
-  auto add_pair = [&](int m, int i, int l, double required, double gamma) {
-    const Eigen::Vector2d apart = at(m, i) - at(m, l);
-    const double d = apart.norm();
-    const double gap = required + mult.margin - d;
-    const double active = std::max(0.0, gamma + mult.rho * gap);
-    value.penalty += (active * active - gamma * gamma) / (2.0 * mult.rho * h);
-    if (want_grad && active > 0.0) {
-      // dpsi/dh = active, dh/ds_i = -(s_i - s_l) / d; sensors at one point part along a fixed
-      // direction per pair, so the push never vanishes.
-      const double angle = 2.399963229728653 * static_cast<double>(i * n_ + l);
-      const Eigen::Vector2d unit =
-          d > 1e-9 ? Eigen::Vector2d(apart / d) : Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      g[m * n_ + i] += (inv_k / h) * active * unit;
-      g[m * n_ + l] -= (inv_k / h) * active * unit;
-    }
-  };
-  const bool penalised = mult.rho > 0.0;
-  for (int k = 0; k < steps_; ++k) {
-    const int m = k * h + h - 1;
-    for (int i = 0; i < n_; ++i) {
-      // The next interval's look-up for this sensor, n look-ups ahead: the tables of a long
-      // horizon are far larger than the caches.
-      if (k + 1 < steps_) fields_[i]->Prefetch(FieldTime(k + 1), at(m + h, i));
-      Eigen::Vector2d dp;
-      value.coverage += Pd(k, i, at(m, i), want_grad ? &dp : nullptr);
-      if (want_grad) g[m * n_ + i] += inv_k * dp;
-      value.control_cost += alpha_ * u[k][i].squaredNorm();
-    }
+  if (want_grad) {
+    g.resize(static_cast<std::size_t>(rows) * n_);
+  } else {
+    g.clear();
   }
-  // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
-  Sweep sweep;
-  RowPairMarks marks(penalised ? n_ : 0);
-  auto carried = mult.gamma.cbegin();
-  for (int m = 0; m < rows; ++m) {
-    const auto row_end = penalised ? marks.Mark(carried, mult.gamma.cend(), m) : carried;
-    ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, sweep,
-                 [&](int i, int l, double d2, double required) {
-                   value.max_violation = std::max(value.max_violation, required * required - d2);
-                   if (penalised && !marks.Has(i, l)) add_pair(m, i, l, required, 0.0);
-                 });
-    for (auto it = carried; it != row_end; ++it) {
-      const auto [row, i, l] = Unkey(it->first);
-      add_pair(row, i, l, Required(row, i, l), it->second);
+  // Sums whose order fixes their last bits are added up after the parts, in the order one
+  // thread takes: per (k, i) the coverage and control terms, per pair the penalty terms.
+  std::vector<double>& coverage_terms = scratch_coverage_;
+  std::vector<double>& control_terms = scratch_control_;
+  coverage_terms.resize(static_cast<std::size_t>(steps_) * n_);
+  control_terms.resize(static_cast<std::size_t>(steps_) * n_);
+  const int parts = split_ ? split_->Parts() : 1;
+  while (static_cast<int>(scratch_parts_.size()) < parts) {
+    scratch_parts_.push_back(std::make_shared<PartScratch>(n_));
+  }
+  // Each part takes whole control intervals: their coverage terms, then the separation rows
+  // inside them, so a gradient entry gets its terms in the one-thread order.
+  RunParts([&](int part, int parts_now) {
+    const auto [k_first, k_last] = share(steps_, part, parts_now);
+    PartScratch& scratch = *scratch_parts_[part];
+    if (want_grad) {
+      std::fill(g.begin() + static_cast<std::ptrdiff_t>(k_first) * h * n_,
+                g.begin() + static_cast<std::ptrdiff_t>(k_last) * h * n_, Eigen::Vector2d::Zero());
     }
-    marks.Clear(carried, row_end);
-    carried = row_end;
+    for (int k = k_first; k < k_last; ++k) {
+      const int m = k * h + h - 1;
+      for (int i = 0; i < n_; ++i) {
+        // The next interval's look-up for this sensor, n look-ups ahead: the tables of a long
+        // horizon are far larger than the caches.
+        if (k + 1 < steps_) fields_[i]->Prefetch(FieldTime(k + 1), at(m + h, i));
+        Eigen::Vector2d dp;
+        coverage_terms[k * n_ + i] = Pd(k, i, at(m, i), want_grad ? &dp : nullptr);
+        if (want_grad) g[m * n_ + i] += inv_k * dp;
+        control_terms[k * n_ + i] = alpha_ * u[k][i].squaredNorm();
+      }
+    }
+    // AL term psi(h) = (max(0, gamma + rho h)^2 - gamma^2) / (2 rho): pairs within the margin
+    // of touching, plus every pair that still carries a multiplier. Weighted like a coverage
+    // term.
+    scratch.penalty_terms.clear();
+    scratch.max_violation = 0.0;
+    auto add_pair = [&](int m, int i, int l, double required, double gamma) {
+      const Eigen::Vector2d apart = at(m, i) - at(m, l);
+      const double d = apart.norm();
+      const double gap = required + mult.margin - d;
+      const double active = std::max(0.0, gamma + mult.rho * gap);
+      scratch.penalty_terms.push_back((active * active - gamma * gamma) / (2.0 * mult.rho * h));
+      if (want_grad && active > 0.0) {
+        // dpsi/dh = active, dh/ds_i = -(s_i - s_l) / d; sensors at one point part along a
+        // fixed direction per pair, so the push never vanishes.
+        const double angle = 2.399963229728653 * static_cast<double>(i * n_ + l);
+        const Eigen::Vector2d unit = d > 1e-9 ? Eigen::Vector2d(apart / d)
+                                              : Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        g[m * n_ + i] += (inv_k / h) * active * unit;
+        g[m * n_ + l] -= (inv_k / h) * active * unit;
+      }
+    };
+    // Row by row: the near pairs without a multiplier, then the row's pairs that carry one.
+    const int m_first = k_first * h;
+    auto carried =
+        std::lower_bound(mult.gamma.cbegin(), mult.gamma.cend(), Key(m_first, 0, 0),
+                         [](const auto& entry, std::uint64_t key) { return entry.first < key; });
+    for (int m = m_first; m < k_last * h; ++m) {
+      const auto row_end = penalised ? scratch.marks.Mark(carried, mult.gamma.cend(), m) : carried;
+      ForNearPairs(m, &fine[m * n_], penalised ? mult.margin : 0.0, scratch.sweep,
+                   [&](int i, int l, double d2, double required) {
+                     scratch.max_violation =
+                         std::max(scratch.max_violation, required * required - d2);
+                     if (penalised && !scratch.marks.Has(i, l)) add_pair(m, i, l, required, 0.0);
+                   });
+      for (auto it = carried; it != row_end; ++it) {
+        const auto [row, i, l] = Unkey(it->first);
+        add_pair(row, i, l, Required(row, i, l), it->second);
+      }
+      scratch.marks.Clear(carried, row_end);
+      carried = row_end;
+    }
+  });
+  ProblemValue value;
+  for (std::size_t e = 0; e < coverage_terms.size(); ++e) {
+    value.coverage += coverage_terms[e];
+    value.control_cost += control_terms[e];
+  }
+  for (int part = 0; part < parts; ++part) {
+    for (const double term : scratch_parts_[part]->penalty_terms) value.penalty += term;
+    value.max_violation = std::max(value.max_violation, scratch_parts_[part]->max_violation);
   }
   value.coverage *= inv_k;
   value.control_cost *= inv_k;
@@ -407,18 +504,21 @@ ProblemValue ControlProblem::Evaluate(const ControlPlan& u, const SeparationMult
   shape(grad);
   shape(costate_b);
   const double control_weight = 2.0 * alpha_ * inv_k;
-  for (int i = 0; i < n_; ++i) {
-    switch (discrete_[i].ad.rows()) {
-      case 2:
-        CostateVehicle<2>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
-        break;
-      case 4:
-        CostateVehicle<4>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
-        break;
-      default:
-        CostateVehicle<Eigen::Dynamic>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+  RunParts([&](int part, int parts_now) {
+    const auto [first, last] = share(n_, part, parts_now);
+    for (int i = first; i < last; ++i) {
+      switch (discrete_[i].ad.rows()) {
+        case 2:
+          CostateVehicle<2>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+          break;
+        case 4:
+          CostateVehicle<4>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+          break;
+        default:
+          CostateVehicle<Eigen::Dynamic>(partial_[i], u, i, n_, control_weight, g, grad, costate_b);
+      }
     }
-  }
+  });
   return value;
 }
 

@@ -14,10 +14,13 @@
 // at half the rate the vehicles surely reach, so the constraint is always one a control meets.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
 
+#include "optimal_control/work_split.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/scenario.hpp"
@@ -26,6 +29,9 @@
 namespace trackcover::planners {
 
 using ControlPlan = std::vector<std::vector<Eigen::Vector2d>>;  // [k][i], k = 0..K-1
+
+// m^2: a plan whose largest separation violation is at most this counts as separated.
+constexpr double kSeparatedViolation = 1e-3;
 
 // The augmented Lagrangian of the separation constraints, written in distance,
 //   h_il = r_i + r_l + margin - ||s_i - s_l|| <= 0 (m),
@@ -48,7 +54,8 @@ struct ProblemValue {
   double max_violation = 0.0;  // max c_il over the separation times (clipped at 0), m^2
 };
 
-// Evaluate reuses buffers of the object: use one problem from one thread at a time.
+// Evaluate reuses buffers of the object: use one problem from one thread at a time (a copy has
+// buffers of its own, and shares the work split).
 class ControlProblem {
  public:
   // P_d comes from context's coverage fields on a grid of `grid_steps` uniform times (one per
@@ -65,6 +72,10 @@ class ControlProblem {
   const sim::DiscreteDynamics& PartialDynamics(int i, int j) const { return partial_[i][j]; }
 
   int SeparationSubsteps() const { return substeps_; }
+  // Evaluate's work split over split->Parts() threads (by vehicles for the state and costate,
+  // by control intervals for coverage and separation); the sums are added in the one-thread
+  // order, so the value and gradient are the same bits on any number of threads.
+  void SplitEvaluations(std::shared_ptr<WorkSplit> split);
 
   // Positions at the separation times: row k * h + j is t_k + (j + 1) (t_{k+1} - t_k) / h.
   sim::NetworkPositions FineRollout(const ControlPlan& u) const;
@@ -135,6 +146,11 @@ class ControlProblem {
   void BuildRamps();
   // The separation-time positions, row-major: fine[m * n + i].
   void FlatRollout(const ControlPlan& u, std::vector<Eigen::Vector2d>& fine) const;
+  // ... of vehicles first .. last - 1, into fine (rows of n).
+  void RolloutVehicles(const ControlPlan& u, int first, int last, Eigen::Vector2d* fine) const;
+  // job(part, parts) on every part of the split (part 0, of 1, without one).
+  void RunParts(const std::function<void(int part, int parts)>& job) const;
+  struct PartScratch;  // one part's sweep, marks and penalty terms (control_problem.cpp)
   int n_;
   int steps_;
   int stride_ = 1;  // field times per interval
@@ -156,6 +172,19 @@ class ControlProblem {
   // cost a map, page faults and zeroing every call. So one problem serves one thread at a time.
   mutable std::vector<Eigen::Vector2d> scratch_positions_;
   mutable std::vector<Eigen::Vector2d> scratch_gradient_;
+  mutable std::vector<double> scratch_coverage_, scratch_control_;  // per (k, i)
+  // Per part; shared_ptr because PartScratch is defined in the .cpp. A copy of the problem
+  // must not share them, so copies start without (ScratchParts' copy is empty).
+  struct ScratchParts : std::vector<std::shared_ptr<PartScratch>> {
+    ScratchParts() = default;
+    ScratchParts(const ScratchParts&) : std::vector<std::shared_ptr<PartScratch>>() {}
+    ScratchParts& operator=(const ScratchParts&) {
+      clear();
+      return *this;
+    }
+  };
+  mutable ScratchParts scratch_parts_;
+  std::shared_ptr<WorkSplit> split_;
 };
 
 }  // namespace trackcover::planners

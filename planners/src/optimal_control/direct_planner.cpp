@@ -25,15 +25,16 @@ void CheckDirectSize(const sim::Scenario& scenario, int steps) {
 
 }  // namespace
 
-PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
+PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners,
+                                std::optional<PlannerEntry> separated) {
   PlannerEntry entry;
   entry.name = "direct";
   entry.summary =
       "direct method: states and controls transcribed at the same K points into an NLP with "
       "exact first derivatives, solved by Ipopt (the paper's comparison for VIM)";
   entry.params = OptimalControlParams(init_planners);
-  const auto shared_init =
-      std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  const auto shared_init = std::make_shared<const BaselinePlanners>(
+      BaselinePlanners{std::move(init_planners), std::move(separated)});
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
                           "500",

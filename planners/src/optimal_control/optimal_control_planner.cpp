@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "trackcover/planners/evaluation.hpp"
 #include "trackcover/sim/world.hpp"
 
 namespace trackcover::planners {
@@ -93,7 +94,7 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
 
 std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
   if (init_ == "zero") return nullptr;
-  for (const PlannerEntry& entry : *init_planners_) {
+  for (const PlannerEntry& entry : init_planners_->init) {
     if (entry.name == init_) return entry.make(context_, ValidateParams(init_, entry.params, {}));
   }
   throw std::logic_error("initial-guess planner '" + init_ + "' was not handed in");
@@ -120,6 +121,65 @@ ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
   return plan;
 }
 
+namespace {
+
+// Whether every pair once apart stays apart and every pair that starts too close parts, over
+// positions[k][i] (row 0 the start).
+bool KeepsApart(const sim::Scenario& scenario,
+                const std::vector<std::vector<Eigen::Vector2d>>& positions) {
+  std::vector<double> radii;
+  for (const sim::SensorSpec& sensor : scenario.sensors) radii.push_back(sensor.fov_radius);
+  const SeparationOnceApart once_apart = SeparationViolationOnceApart(positions, radii);
+  return once_apart.violation <= kSeparatedViolation && once_apart.pairs_never_apart == 0;
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::Vector2d>> OptimalControlPlanner::Rollout(
+    const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states, const ControlPlan& plan,
+    int hold) const {
+  const int n = scenario.NumSensors();
+  std::vector<std::vector<Eigen::Vector2d>> positions(scenario.NumSteps() + 1,
+                                                      std::vector<Eigen::Vector2d>(n));
+  for (int i = 0; i < n; ++i) {
+    const sim::DiscreteDynamics d =
+        sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
+    Eigen::VectorXd s = states[i];
+    positions[0][i] = s.head<2>();
+    for (int k = 0; k < scenario.NumSteps(); ++k) {
+      s = d.ad * s + d.bd * plan[k / hold][i];
+      positions[k + 1][i] = s.head<2>();
+    }
+  }
+  return positions;
+}
+
+void OptimalControlPlanner::FallBackIfOverlapping(const sim::Scenario& scenario,
+                                                  std::span<const Eigen::VectorXd> initial_states,
+                                                  const ControlPlan& flown, int hold,
+                                                  bool flown_is_plan) {
+  if (!init_planners_->separated) return;
+  // The optimiser's plan keeps apart what it imposes; a baseline's controls are judged flown.
+  const bool apart = flown_is_plan
+                         ? report_.max_constraint_violation <= kSeparatedViolation
+                         : KeepsApart(scenario, Rollout(scenario, initial_states, flown, hold));
+  if (apart) return;
+  const PlannerEntry& entry = *init_planners_->separated;
+  std::unique_ptr<sim::Planner> fallback =
+      entry.make(context_, ValidateParams(entry.name, entry.params, {}));
+  fallback->Setup(scenario, initial_states);
+  std::vector<std::vector<Eigen::Vector2d>> positions(scenario.NumSteps() + 1);
+  for (int i = 0; i < scenario.NumSensors(); ++i) {
+    const std::vector<Eigen::Vector2d> path = fallback->PlannedPath(i);
+    if (path.size() != positions.size()) return;  // no contact-free rollout to judge it by
+    for (std::size_t k = 0; k < path.size(); ++k) positions[k].push_back(path[k]);
+  }
+  if (!KeepsApart(scenario, positions)) return;
+  report_.fallback = entry.name + " (its FoVs kept apart; neither the plan nor its start were)";
+  report_.max_constraint_violation = fallback->Report().max_constraint_violation;
+  fallback_ = std::move(fallback);
+}
+
 double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
                                              std::span<const Eigen::VectorXd> states, int from_step,
                                              const ControlPlan& plan, int hold) const {
@@ -140,8 +200,8 @@ double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
 
 ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                         std::span<const Eigen::VectorXd> states,
-                                        int first_plan_step, ControlPlan initial,
-                                        double* planned_j) {
+                                        int first_plan_step, ControlPlan initial, double* planned_j,
+                                        bool* separated_start, bool* kept_start) {
   const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
@@ -157,13 +217,21 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   const int from_step = first_plan_step * hold_;
   const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
   const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
-  // Never fly a plan with a lower J than the start (the guarantee). When the start breaks
-  // separation (a baseline's transit) and enforcing it costs coverage, the start wins and its
-  // violation is what max_constraint_violation reports.
-  const bool keep_start = final_j < start_j;
+  // Never fly a plan with a lower J than a start that is as separated (the guarantee).
+  // A separated plan beats a start that breaks separation (a baseline's crossing transits),
+  // whatever their J: overlapping FoVs count shared probability twice.
+  const double final_violation = problem.MaxViolation(result.controls);
+  const bool separates =
+      final_violation <= kSeparatedViolation && problem.MaxViolation(initial) > kSeparatedViolation;
+  const bool keep_start = final_j < start_j && !separates;
+  if (kept_start) *kept_start = keep_start;
+  if (keep_start) report_.fallback = "start (" + init_ + ", block means on the planner grid)";
+  // (*separated_start: the plan won by separating the start, so the baseline's own controls,
+  // which overlap as the start does, are no better.)
   if (planned_j) *planned_j = keep_start ? start_j : final_j;
+  if (separated_start) *separated_start = separates && !keep_start;
   ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
-  report_.max_constraint_violation = problem.MaxViolation(flown);
+  report_.max_constraint_violation = keep_start ? problem.MaxViolation(flown) : final_violation;
   return flown;
 }
 
@@ -179,15 +247,23 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   const auto own = std::chrono::steady_clock::now();
   scenario_ = scenario;
   report_ = {};
+  fallback_.reset();
   double planned_j = 0.0;
+  bool separated_start = false;
+  bool kept_start = false;
   plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline.get()),
-               &planned_j);
+               &planned_j, &separated_start, &kept_start);
   tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
   // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
-  // baseline's own world-step controls are the start VIM must not end below.
-  if (!baseline_world_controls_.empty() &&
+  // baseline's own world-step controls are the start VIM must not end below (unless the plan
+  // won by separating what the start did not).
+  if (!baseline_world_controls_.empty() && !separated_start &&
       WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+    report_.fallback = "start (" + init_ + "'s own controls)";
+    FallBackIfOverlapping(scenario, initial_states, baseline_world_controls_, 1, false);
+  } else {
+    FallBackIfOverlapping(scenario, initial_states, plan_, hold_, !kept_start);
   }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
@@ -195,6 +271,10 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
 
 void OptimalControlPlanner::Act(const sim::Observation& observation,
                                 std::span<Eigen::Vector2d> controls) {
+  if (fallback_) {
+    fallback_->Act(observation, controls);
+    return;
+  }
   const int k = observation.step;
   if (replan_every_ > 0 && k > 0 && k % replan_every_ == 0) {
     const int first = k / hold_;
@@ -210,7 +290,7 @@ void OptimalControlPlanner::Act(const sim::Observation& observation,
 }
 
 std::vector<Eigen::Vector2d> OptimalControlPlanner::PlannedPath(int vehicle) const {
-  return tracker_.PlannedPath(vehicle);
+  return fallback_ ? fallback_->PlannedPath(vehicle) : tracker_.PlannedPath(vehicle);
 }
 
 }  // namespace trackcover::planners

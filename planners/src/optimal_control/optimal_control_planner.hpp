@@ -4,6 +4,7 @@
 // flying the plan in the closed loop through PlanTracker (with optional re-planning).
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "optimal_control/control_problem.hpp"
@@ -26,8 +27,13 @@ struct OptimisedPlan {
 };
 
 // The planners whose flown controls may start the optimisation (the `init` choices besides
-// zero), handed in by whoever registers the planner: planners never look up the registry.
-using InitialGuessPlanners = std::shared_ptr<const std::vector<PlannerEntry>>;
+// zero), and one that keeps the FoVs apart, flown as the fallback when neither the plan nor the
+// start does; handed in by whoever registers the planner: planners never look up the registry.
+struct BaselinePlanners {
+  std::vector<PlannerEntry> init;
+  std::optional<PlannerEntry> separated;
+};
+using InitialGuessPlanners = std::shared_ptr<const BaselinePlanners>;
 
 // Solves the problem from an initial guess.
 using PlanOptimiser = std::function<OptimisedPlan(const ControlProblem&, ControlPlan initial)>;
@@ -54,12 +60,25 @@ class OptimalControlPlanner : public sim::Planner {
   // Flies `baseline` from the starts; keeps its world-step controls in baseline_world_controls_.
   ControlPlan InitialGuess(const sim::Scenario& scenario,
                            std::span<const Eigen::VectorXd> initial_states, sim::Planner* baseline);
+  // Positions [k][i] of the contact-free rollout of `plan` from `states` (row 0), each control
+  // held `hold` world steps.
+  std::vector<std::vector<Eigen::Vector2d>> Rollout(const sim::Scenario& scenario,
+                                                    std::span<const Eigen::VectorXd> states,
+                                                    const ControlPlan& plan, int hold) const;
+  // When the plan that Setup chose does not keep the FoVs apart, flies the separated fallback
+  // planner instead (Act and PlannedPath are then its own), if its plan does.
+  void FallBackIfOverlapping(const sim::Scenario& scenario,
+                             std::span<const Eigen::VectorXd> initial_states,
+                             const ControlPlan& flown, int hold, bool flown_is_plan);
   // J of a plan flown without contacts, at the world's steps from `from_step` to K.
   double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                         int from_step, const ControlPlan& plan, int hold) const;
-  // The better of `initial` and the optimiser's plan by WorldObjective; its J in *planned_j.
+  // The better of `initial` and the optimiser's plan by WorldObjective, a separated plan before
+  // a start that is not; its J in *planned_j, and in *separated_start whether the plan won by
+  // separating a start that overlaps.
   ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
-                   int first_plan_step, ControlPlan initial, double* planned_j = nullptr);
+                   int first_plan_step, ControlPlan initial, double* planned_j = nullptr,
+                   bool* separated_start = nullptr, bool* kept_start = nullptr);
 
   std::string name_;
   const PlanningContext& context_;
@@ -76,6 +95,7 @@ class OptimalControlPlanner : public sim::Planner {
   ControlPlan plan_;                     // the whole horizon, planner grid
   ControlPlan baseline_world_controls_;  // the initial guess's baseline, world steps
   PlanTracker tracker_;
+  std::unique_ptr<sim::Planner> fallback_;  // flown instead of plan_ when set
   sim::PlanReport report_;
 };
 

@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <optional>
-#include <stop_token>
-#include <thread>
+#include <memory>
 #include <tuple>
 
 #include "optimal_control/box_quasi_newton.hpp"
@@ -54,13 +51,8 @@ ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int
   return target;
 }
 
-// Thrown inside a run whose result is no longer wanted (RunVimOneLevel's speculative restart);
-// caught in this file, by the thread that runs it.
-struct RunStopped {};
-
-void ThrowIfStopped(const std::stop_token& stop) {
-  if (stop.stop_requested()) throw RunStopped{};
-}
+// How a round at fixed multipliers ended.
+enum class RoundEnd { kConverged, kIterationLimit, kStacked };
 
 void Record(VimResult& result, const ProblemValue& value, double control_change = 0.0) {
   result.merit_history.push_back(value.merit);
@@ -69,10 +61,20 @@ void Record(VimResult& result, const ProblemValue& value, double control_change 
   result.control_change_history.push_back(control_change);
 }
 
-// One round at fixed multipliers: the relaxed eq. 23 iteration. Returns whether it converged.
-bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
-                      const VimSettings& settings, ControlPlan& u, VimResult& result,
-                      const std::stop_token& stop) {
+// An accepted iteration: counted, reported, and whether it stacked the sensors (J past the
+// bound of separated FoVs).
+bool Accepted(VimResult& result, const ProblemValue& value, double rho,
+              const VimSettings& settings) {
+  ++result.iterations;
+  if (settings.progress) {
+    settings.progress({result.iterations, value.coverage, value.max_violation, rho});
+  }
+  return value.coverage > kSeparatedCoverageBound;
+}
+
+// One round at fixed multipliers: the relaxed eq. 23 iteration.
+RoundEnd HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                          const VimSettings& settings, ControlPlan& u, VimResult& result) {
   const int steps = problem.NumSteps();
   ControlPlan grad, costate_b;
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
@@ -89,13 +91,14 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
     // u* maximises the concave Hamiltonian, so u* - u is an ascent direction; the slope is the
     // Hamiltonian gap, zero exactly at a point that meets the conditions with the bounds.
     const double slope = Dot(grad, direction);
-    if (slope <= 1e-12 * std::max(std::abs(value.merit), 1e-300) || max_step == 0.0) return true;
+    if (slope <= 1e-12 * std::max(std::abs(value.merit), 1e-300) || max_step == 0.0) {
+      return RoundEnd::kConverged;
+    }
     double beta = 1.0;
     ControlPlan candidate = u;
     ProblemValue candidate_value;
     bool accepted = false;
     for (; beta >= 1e-7; beta *= 0.5) {
-      ThrowIfStopped(stop);
       for (int k = 0; k < steps; ++k) {
         for (std::size_t i = 0; i < u[k].size(); ++i) {
           candidate[k][i] = u[k][i] + beta * direction[k][i];
@@ -108,28 +111,26 @@ bool HamiltonianRound(const ControlProblem& problem, const SeparationMultipliers
         break;
       }
     }
-    if (!accepted) return true;  // no ascent left at this resolution: a stationary point
+    if (!accepted) return RoundEnd::kConverged;  // no ascent left here: a stationary point
     const double merit_change =
         std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-300);
     u = std::move(candidate);
     value = candidate_value;
-    ++result.iterations;
     Record(result, value, beta * max_step);
+    if (Accepted(result, value, multipliers.rho, settings)) return RoundEnd::kStacked;
     if (merit_change < settings.tolerance_merit && beta * max_step < settings.tolerance_control) {
-      return true;
+      return RoundEnd::kConverged;
     }
   }
-  return false;
+  return RoundEnd::kIterationLimit;
 }
 
 // One round at fixed multipliers: projected L-BFGS on -Phi with the costate gradient.
-bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
-                      const VimSettings& settings, ControlPlan& u, VimResult& result,
-                      const std::stop_token& stop) {
+RoundEnd QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                          const VimSettings& settings, ControlPlan& u, VimResult& result) {
   ControlPlan grad;
   ProblemValue last;  // of the latest evaluation: the accepted point when on_iteration runs
   const BoxObjective negative_merit = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
-    ThrowIfStopped(stop);
     Unflatten(x, u);
     last = problem.Evaluate(u, multipliers, g ? &grad : nullptr);
     if (g) *g = -Flatten(grad);
@@ -139,19 +140,22 @@ bool QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipliers
   qn.max_iterations = settings.max_iterations;
   qn.tolerance_f = settings.tolerance_merit;
   qn.tolerance_step = settings.tolerance_control;
-  qn.on_iteration = [&](double change) { Record(result, last, change); };
+  qn.on_iteration = [&](double change) {
+    Record(result, last, change);
+    return !Accepted(result, last, multipliers.rho, settings);
+  };
   const BoxQuasiNewtonResult solved = MinimiseOnBox(negative_merit, Flatten(u), -1.0, 1.0, qn);
   Unflatten(solved.x, u);
-  result.iterations += solved.iterations;
   result.evaluations += solved.evaluations;
-  return solved.converged;
+  if (solved.stopped) return RoundEnd::kStacked;
+  return solved.converged ? RoundEnd::kConverged : RoundEnd::kIterationLimit;
 }
 
-// RunVimOnce, stopped (by RunStopped) between evaluations once `stop` is requested.
-VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
-                          const VimSettings& settings, double give_up_below,
-                          const SeparationMultipliers* start_multipliers,
-                          const std::stop_token& stop) {
+}  // namespace
+
+VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
+                     const VimSettings& settings, double give_up_below,
+                     const SeparationMultipliers* start_multipliers) {
   VimResult result;
   SeparationMultipliers multipliers;
   multipliers.rho = settings.initial_rho;
@@ -169,16 +173,22 @@ VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
     ++result.rounds;
     VimSettings rs = settings;
     if (round > 0) rs.max_iterations = settings.round_iterations;
-    const bool round_converged = settings.update == VimUpdate::kHamiltonian
-                                     ? HamiltonianRound(problem, multipliers, rs, u, result, stop)
-                                     : QuasiNewtonRound(problem, multipliers, rs, u, result, stop);
+    const RoundEnd end = settings.update == VimUpdate::kHamiltonian
+                             ? HamiltonianRound(problem, multipliers, rs, u, result)
+                             : QuasiNewtonRound(problem, multipliers, rs, u, result);
     value = problem.Evaluate(u, multipliers);
     if (round == 0) result.first_round_coverage = value.coverage;
-    result.converged = round_converged && value.max_violation <= settings.max_violation;
+    result.converged = end == RoundEnd::kConverged && value.max_violation <= settings.max_violation;
     if (value.max_violation <= settings.max_violation) break;
+    // Stacked beyond what separated FoVs hold, or parted below the start: with a restart to go
+    // to (a finite give_up_below), this run is not worth finishing.
+    const bool can_give_up = give_up_below > -std::numeric_limits<double>::infinity();
+    if (can_give_up && end == RoundEnd::kStacked) break;
     if (round > 0 && value.coverage < give_up_below) break;
-    // Separation still violated: move the multipliers, and raise the weight if progress is slow.
-    if (previous_violation < 0.0 || value.max_violation > 0.25 * previous_violation) {
+    // Separation still violated: move the multipliers, and raise the weight if the sensors
+    // stacked or progress is slow.
+    if (end == RoundEnd::kStacked || previous_violation < 0.0 ||
+        value.max_violation > 0.25 * previous_violation) {
       multipliers.rho *= 10.0;
     }
     previous_violation = value.max_violation;
@@ -190,44 +200,6 @@ VimResult RunVimStoppable(const ControlProblem& problem, ControlPlan initial,
   result.value = value;
   result.multipliers = std::move(multipliers);
   return result;
-}
-
-// A run on a thread of its own, from the start, for a result that may not be wanted: dropping
-// the object stops the run at its next evaluation and joins the thread.
-class BackgroundRun {
- public:
-  BackgroundRun(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings)
-      : problem_(problem),
-        thread_(
-            [this, initial = std::move(initial), settings](const std::stop_token& stop) mutable {
-              try {
-                result_ = RunVimStoppable(problem_, std::move(initial), settings,
-                                          -std::numeric_limits<double>::infinity(), nullptr, stop);
-              } catch (const RunStopped&) {
-              } catch (...) {
-                error_ = std::current_exception();
-              }
-            }) {}
-  VimResult Get() {
-    thread_.join();
-    if (error_) std::rethrow_exception(error_);
-    return std::move(*result_);
-  }
-
- private:
-  ControlProblem problem_;  // a copy with its own Evaluate buffers; the fields are shared
-  std::optional<VimResult> result_;
-  std::exception_ptr error_;
-  std::jthread thread_;  // last: it starts after, and is stopped and joined before, the rest
-};
-
-}  // namespace
-
-VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
-                     const VimSettings& settings, double give_up_below,
-                     const SeparationMultipliers* start_multipliers) {
-  return RunVimStoppable(problem, std::move(initial), settings, give_up_below, start_multipliers,
-                         std::stop_token{});
 }
 
 bool RanksAbove(const ProblemValue& run, const ProblemValue& other, const ProblemValue& start,
@@ -266,17 +238,22 @@ VimResult Joined(const VimResult& before, const VimResult& after, const VimResul
   return joined;
 }
 
+// `settings` for a run that follows runs of `iterations` iterations: its progress counts on.
+VimSettings Continuing(const VimSettings& settings, int iterations) {
+  VimSettings next = settings;
+  if (settings.progress) {
+    next.progress = [report = settings.progress, iterations](VimProgress progress) {
+      progress.iterations += iterations;
+      report(progress);
+    };
+  }
+  return next;
+}
+
 // RunVimOnce, and the restart described at VimSettings::restart_rho, on one time grid.
 VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
                          const VimSettings& settings) {
   const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
-  VimSettings apart = settings;
-  apart.initial_rho = settings.restart_rho;
-  // On two threads the restart runs beside the first run from the outset, and is dropped when
-  // that run does not call for it: the same plan as on one thread, in the longer run's time.
-  std::optional<BackgroundRun> speculative;
-  if (settings.restart_rho > 0.0 && settings.threads > 1)
-    speculative.emplace(problem, initial, apart);
   VimResult result = RunVimOnce(
       problem, initial, settings,
       settings.restart_rho > 0.0 ? start.coverage : -std::numeric_limits<double>::infinity());
@@ -290,8 +267,9 @@ VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
   // Coverage first stacked the sensors where parting them costs more than it won (many sensors
   // for the belief's mass), or parting them threw them off the mass: start again with the
   // sensors kept apart from the first iteration.
-  const VimResult restarted =
-      speculative ? speculative->Get() : RunVimOnce(problem, std::move(initial), apart);
+  VimSettings apart = Continuing(settings, result.iterations);
+  apart.initial_rho = settings.restart_rho;
+  const VimResult restarted = RunVimOnce(problem, std::move(initial), apart);
   const bool take_restart =
       RanksAbove(restarted.value, result.value, start, settings.max_violation);
   VimResult joined = Joined(result, restarted, take_restart ? restarted : result);
@@ -302,6 +280,13 @@ VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
 }  // namespace
 
 VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSettings& settings) {
+  if (settings.threads > 1) {
+    ControlProblem split = problem;  // the same problem, its evaluations split over threads
+    split.SplitEvaluations(std::make_shared<WorkSplit>(settings.threads));
+    VimSettings split_settings = settings;
+    split_settings.threads = 1;
+    return RunVim(split, std::move(initial), split_settings);
+  }
   const int steps = problem.NumSteps();
   const int factor = settings.coarse_steps > 0 && steps % settings.coarse_steps == 0
                          ? steps / settings.coarse_steps
@@ -324,7 +309,7 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   // Same separation rows in both problems: the multipliers carry over as they are.
   // The refinement's first round costs n K per iteration: a fixed budget gives every size about
   // the same time, and small networks, whose iterations are cheap, more of them.
-  VimSettings refine = settings;
+  VimSettings refine = Continuing(settings, coarse_result.iterations);
   refine.max_iterations = static_cast<int>(
       std::clamp(settings.refine_budget / (static_cast<double>(n) * steps), 1.0, 1e6));
   VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),

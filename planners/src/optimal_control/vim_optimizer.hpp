@@ -12,6 +12,7 @@
 //    (box_quasi_newton.hpp), whose fixed points are exactly those of eq. 23 with the bounds.
 // The separation constraints enter through an augmented Lagrangian (control_problem.hpp) whose
 // multipliers gamma are updated between rounds, its weight raised when progress is slow.
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -21,16 +22,26 @@ namespace trackcover::planners {
 
 enum class VimUpdate { kHamiltonian, kQuasiNewton };
 
+// Where a plan is, after an accepted iteration: iterations so far over every run and level,
+// and the latest iterate's J on the planner grid, largest separation violation (m^2) and
+// separation weight.
+struct VimProgress {
+  int iterations = 0;
+  double coverage = 0.0;
+  double violation = 0.0;
+  double rho = 0.0;
+};
+
 struct VimSettings {
   VimUpdate update = VimUpdate::kQuasiNewton;
   // The first round, at the smallest weight, is where coverage is won; the later ones mostly
   // part the sensors and need far fewer iterations (measured on paper_fig5, docs/vim.md).
-  int max_iterations = 300;         // in the first augmented-Lagrangian round
-  int round_iterations = 50;        // in each later round
-  int max_rounds = 10;              // multiplier updates
-  double tolerance_merit = 1e-6;    // relative change of Phi
-  double tolerance_control = 1e-6;  // max |u change| per iteration
-  double max_violation = 1e-3;      // m^2: separation counted as met at or below this
+  int max_iterations = 300;                    // in the first augmented-Lagrangian round
+  int round_iterations = 50;                   // in each later round
+  int max_rounds = 10;                         // multiplier updates
+  double tolerance_merit = 1e-6;               // relative change of Phi
+  double tolerance_control = 1e-6;             // max |u change| per iteration
+  double max_violation = kSeparatedViolation;  // m^2: separation counted as met at or below this
   // Coverage first: the first round barely separates (sensors may pass through one another on
   // the way to the belief's mass); the weight grows 10x per round that does not cut the
   // violation by 4x. 1/m^2 per step against P_d gradients of ~1e-3 per m.
@@ -55,11 +66,11 @@ struct VimSettings {
   // coarse_steps = 0: a single level.
   int coarse_steps = 100;
   double refine_budget = 1e6;  // sensor-intervals, n K per iteration
-  // 2: the restart (restart_rho) runs on a second thread beside the first run instead of after
-  // it, and is stopped if that run does not call for it. The plan is the same bit for bit; the
-  // time is the longer run's instead of their sum when both run (n >= 50 on paper_fig5), and the
-  // second core's work is lost when the first run suffices. More than 2 changes nothing.
+  // Each evaluation split over this many threads (ControlProblem::SplitEvaluations): the same
+  // plan bit for bit on any number.
   int threads = 1;
+  // Called after every accepted iteration (may be empty).
+  std::function<void(const VimProgress&)> progress;
 };
 
 struct VimResult {
@@ -81,10 +92,17 @@ struct VimResult {
   SeparationMultipliers multipliers;           // at the end
 };
 
+// For FoVs that do not overlap, sum_i P_d(i, t) is the probability that some FoV holds the
+// target, so J on the planner grid is at most 1: an iterate above that has sensors sharing
+// probability, stacked beyond what parting them can keep.
+constexpr double kSeparatedCoverageBound = 1.0;
+
 // One augmented-Lagrangian run from `initial` at settings.initial_rho (or from `multipliers`,
 // their weight included, when given). It gives up after a later round whose J is below
 // `give_up_below` while the separation is still violated: parting the sensors rarely wins
-// coverage back, so RunVim's restart is then the better use of the time.
+// coverage back, so RunVim's restart is then the better use of the time. A round ends as soon
+// as an iterate's J passes kSeparatedCoverageBound: the weight was too small to keep the sensors
+// from stacking, so it grows 10x, or, with a restart to go to, the run gives up there.
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
                      const VimSettings& settings,
                      double give_up_below = -std::numeric_limits<double>::infinity(),

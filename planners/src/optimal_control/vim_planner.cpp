@@ -5,15 +5,16 @@
 
 namespace trackcover::planners {
 
-PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
+PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
+                             std::optional<PlannerEntry> separated) {
   PlannerEntry entry;
   entry.name = "vim";
   entry.summary =
       "geometric-transversals optimal control (section IV): Euler-Lagrange conditions solved by "
       "a consistent variational iteration, separation by augmented Lagrangian";
   entry.params = OptimalControlParams(init_planners);
-  const auto shared_init =
-      std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  const auto shared_init = std::make_shared<const BaselinePlanners>(
+      BaselinePlanners{std::move(init_planners), std::move(separated)});
   entry.params.push_back({"update",
                           ParamType::kChoice,
                           "quasi_newton",
@@ -89,11 +90,10 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
        ParamType::kInt,
        "1",
        1.0,
-       2.0,
+       64.0,
        {},
-       "2: the restart runs on a second thread beside the first run instead of "
-       "after it (the same plan; leave 1 where plans already run in parallel, as "
-       "in montecarlo)"});
+       "each evaluation of the objective split over this many threads (the same plan bit for "
+       "bit; leave 1 where plans already run in parallel, as in montecarlo)"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
     OptimalControlPlanner::PlanSteps(scenario, values);
   };
@@ -113,6 +113,11 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
     settings.coarse_steps = values.Int("coarse_steps");
     settings.refine_budget = values.Double("refine_budget");
     settings.threads = values.Int("threads");
+    if (context.WantsProgress()) {
+      settings.progress = [&context](const VimProgress& p) {
+        context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});
+      };
+    }
     return std::make_unique<OptimalControlPlanner>(
         "vim", context, values,
         [settings](const ControlProblem& problem, ControlPlan initial) {

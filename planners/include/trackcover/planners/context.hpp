@@ -15,10 +15,24 @@
 
 namespace trackcover::planners {
 
+// Where a plan that takes a while has got to, after each of its iterations: what it is doing,
+// its iterations so far, J of its latest iterate (on its own time grid) and that iterate's
+// largest separation violation (m^2).
+struct PlanProgress {
+  const char* stage = "";
+  int iterations = 0;
+  double objective = 0.0;
+  double violation = 0.0;
+};
+using PlanProgressSink = std::function<void(const PlanProgress&)>;
+
 class PlanningContext {
  public:
-  // `threads` is used only by the one-off precomputation (0: all cores).
-  explicit PlanningContext(const sim::Scenario& scenario, int threads = 1);
+  // `threads` is used only by the one-off precomputation (0: all cores). Planners that iterate
+  // report to `progress` (when given) from the thread that plans; where one context serves
+  // several planning threads (montecarlo), it is left empty.
+  explicit PlanningContext(const sim::Scenario& scenario, int threads = 1,
+                           PlanProgressSink progress = {});
 
   const sim::Scenario& scenario() const { return scenario_; }
   const sim::CoverageModel& Coverage() const;
@@ -45,10 +59,16 @@ class PlanningContext {
   // Time spent building everything above so far (0 if never asked for).
   double PrecomputeSeconds() const;
   int threads() const { return threads_; }
+  // Reports to the progress sink, if there is one.
+  void ReportProgress(const PlanProgress& progress) const {
+    if (progress_) progress_(progress);
+  }
+  bool WantsProgress() const { return static_cast<bool>(progress_); }
 
  private:
   sim::Scenario scenario_;
   int threads_;
+  PlanProgressSink progress_;
   mutable std::once_flag coverage_once_;
   mutable std::unique_ptr<sim::CoverageModel> coverage_;
   mutable std::atomic<bool> coverage_built_{false};

@@ -18,6 +18,12 @@ struct FlownPlan {
   std::vector<double> pd_sum;             // sum_i P_d(i, t_k) for k = 1..K (index k - 1), eq. 14-15
   double objective = 0.0;                 // J: the mean of pd_sum, the time-average over (T0, Tf]
   double max_separation_violation = 0.0;  // max over k, i < l of (r_i + r_l)^2 - d_il^2, >= 0
+  // The same over the pairs that start apart, and over the others from the step they first
+  // part on: what is left once the start's overlaps have cleared (0 for a plan that parts such
+  // pairs and keeps every FoV apart after). A pair that never parts is counted in
+  // pairs_never_apart instead.
+  double separation_violation_once_apart = 0.0;
+  int pairs_never_apart = 0;
   int contact_events = 0;
   sim::PlanReport report;     // the planner's own account
   double plan_seconds = 0.0;  // Setup time: the planner's own planning
@@ -33,5 +39,14 @@ FlownPlan FlyPlan(const PlanningContext& context, sim::Planner& planner,
 // max over pairs of (r_i + r_l)^2 - ||s_i - s_l||^2 clipped at 0, by a sweep over x.
 double MaxSeparationViolation(const std::vector<Eigen::Vector2d>& positions,
                               const std::vector<double>& radii);
+
+struct SeparationOnceApart {
+  double violation = 0.0;  // FlownPlan::separation_violation_once_apart
+  int pairs_never_apart = 0;
+};
+// Over positions[0..] (row 0 the start): the largest violation of pairs apart at the start,
+// and of the others after the row where they first reach r_i + r_l.
+SeparationOnceApart SeparationViolationOnceApart(
+    const std::vector<std::vector<Eigen::Vector2d>>& positions, const std::vector<double>& radii);
 
 }  // namespace trackcover::planners

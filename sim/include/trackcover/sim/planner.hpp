@@ -31,6 +31,8 @@ struct PlanReport {
   std::vector<double> violation_history;       // max (r_i + r_l)^2 - ||s_i - s_l||^2, m^2
   std::vector<double> control_change_history;  // max |u change| of the iteration
   double plan_seconds = 0.0;                   // its own time in Setup, shared precomputation apart
+  // What it flies instead of its own plan, and why, when it falls back (empty: its own plan).
+  std::string fallback;
 };
 
 class Planner {

@@ -48,9 +48,12 @@ target_compile_definitions(test_planners PRIVATE TRACKCOVER_SOURCE_DIR="${PROJEC
 catch_discover_tests(test_planners)
 
 # The command-line grammar (tools/command_line.hpp), parsed without running anything.
-add_executable(test_tools tools/test_command_line.cpp)
-target_link_libraries(test_tools PRIVATE trackcover_command_line Catch2::Catch2WithMain
-                                         trackcover_warnings)
+# ... and the progress display (tools/progress.hpp), on files standing in for a terminal.
+add_executable(test_tools tools/test_command_line.cpp tools/test_progress.cpp
+                          ${PROJECT_SOURCE_DIR}/tools/progress.cpp)
+target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(test_tools PRIVATE trackcover_command_line trackcover::planners
+                                         Catch2::Catch2WithMain trackcover_warnings)
 catch_discover_tests(test_tools)
 
 add_subdirectory(cli)

@@ -243,3 +243,85 @@ TEST_CASE("the pair search finds every pair a brute-force search finds", "[contr
   augmented /= 5.0 * steps;
   CHECK(problem.Evaluate(u, multipliers).penalty == Approx(augmented).epsilon(1e-12));
 }
+
+TEST_CASE("an evaluation split over threads gives the same bits as one thread", "[control]") {
+  // Twelve sensors around a still target's mass, crowded enough that many pairs touch (each
+  // sensor in several), with multipliers carried by some: every sum that rounding could order
+  // differently is in play, and the split must add them in the one-thread order.
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 9.0, 0.5, 2.0);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> around(85.0, 115.0);
+  for (int i = 0; i < 12; ++i) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 4.0 + (i % 3);
+    sensor.dynamics = i % 2 == 0 ? sim::VehicleDynamics::SingleIntegrator(5.0)
+                                 : sim::VehicleDynamics::DoubleIntegrator(4.0, 0.5);
+    sensor.initial_position = Eigen::Vector2d(around(rng), around(rng));
+    scenario.sensors.push_back(sensor);
+  }
+  const planners::PlanningContext context(scenario);
+  const int steps = scenario.NumSteps() / 4;
+  const planners::ControlProblem one(context, scenario, InitialStates(scenario), steps, 0, steps,
+                                     1e-3, 4);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(12));
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
+  }
+  planners::SeparationMultipliers multipliers;
+  multipliers.rho = 0.3;
+  multipliers.margin = 0.2;
+  one.UpdateMultipliers(u, multipliers);
+  REQUIRE(multipliers.gamma.size() > 50);
+  planners::ControlPlan grad_one, costate_one;
+  const planners::ProblemValue value_one = one.Evaluate(u, multipliers, &grad_one, &costate_one);
+  REQUIRE(value_one.coverage > 0.0);
+  REQUIRE(value_one.penalty > 0.0);
+  for (const int parts : {2, 3}) {
+    planners::ControlProblem split = one;
+    split.SplitEvaluations(std::make_shared<planners::WorkSplit>(parts));
+    planners::ControlPlan grad, costate;
+    const planners::ProblemValue value = split.Evaluate(u, multipliers, &grad, &costate);
+    INFO(parts << " parts");
+    CHECK(value.merit == value_one.merit);
+    CHECK(value.coverage == value_one.coverage);
+    CHECK(value.penalty == value_one.penalty);
+    CHECK(value.max_violation == value_one.max_violation);
+    CHECK(grad == grad_one);
+    CHECK(costate == costate_one);
+    // Without a gradient too (a line search's trial points).
+    CHECK(split.Evaluate(u, multipliers).merit == one.Evaluate(u, multipliers).merit);
+  }
+}
+
+TEST_CASE("sensors that start too close in a cluster part at a shared rate", "[control]") {
+  // A chain of three sensors 4 m apart (FoVs of 5 m) and, far from it, a lone pair 4 m apart.
+  // The pair parts at half the rate its vehicles surely reach, each chain pair at half that
+  // again (1 / (3 - 1)): the middle sensor cannot flee both neighbours at once.
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 1.0, 0.01, 2.0);
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(20, 20), Eigen::Vector2d(24, 20), Eigen::Vector2d(28, 20),
+        Eigen::Vector2d(150, 150), Eigen::Vector2d(154, 150)}) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(4.0);
+    sensor.initial_position = p;
+    scenario.sensors.push_back(sensor);
+  }
+  const planners::PlanningContext context(scenario);
+  const int steps = scenario.NumSteps();
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                         steps, 1e-3, 1);
+  // Single integrator at 4 m/s: a vehicle surely covers 4 t; the pair must be 4 + 4 t apart.
+  for (const int m : {0, 3, 6}) {
+    const double t = (m + 1) * scenario.time_step;
+    INFO("row " << m);
+    CHECK(problem.Required(m, 3, 4) == Approx(std::min(10.0, 4.0 + 4.0 * t)));
+    CHECK(problem.Required(m, 0, 1) == Approx(std::min(10.0, 4.0 + 2.0 * t)));
+    CHECK(problem.Required(m, 1, 2) == Approx(std::min(10.0, 4.0 + 2.0 * t)));
+    CHECK(problem.Required(m, 0, 2) == Approx(std::min(10.0, 8.0 + 2.0 * t)));
+  }
+  // Far pairs, and every pair once its ramp has reached r_i + r_l, keep r_i + r_l.
+  CHECK(problem.Required(0, 0, 3) == 10.0);
+  CHECK(problem.Required(steps - 1, 3, 4) == 10.0);
+}

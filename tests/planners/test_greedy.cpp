@@ -140,3 +140,25 @@ TEST_CASE("the greedy planner is deterministic for a seed", "[greedy][determinis
   CHECK(a.objective == b.objective);
   CHECK(a.report.max_constraint_violation == 0.0);
 }
+
+TEST_CASE("greedy's transits keep the FoVs apart, where straight drives cross", "[greedy]") {
+  // Twenty vehicles from uniform starts converge on the target's lane: driven straight, some
+  // pass through one another; kept apart, no pair once apart comes closer than r_i + r_l again.
+  const sim::Scenario scenario = planners::testing::ShippedScenario();
+  const planners::PlanningContext context(scenario);
+  for (const std::uint64_t seed : {1, 2}) {
+    sim::Scenario condition = scenario;
+    condition.seed = seed;
+    planners::GreedyPlanner separated(context, planners::GreedyOptions{}, true);
+    planners::GreedyPlanner direct(context, planners::GreedyOptions{}, false);
+    const planners::FlownPlan kept = planners::FlyPlan(context, separated, condition);
+    const planners::FlownPlan crossing = planners::FlyPlan(context, direct, condition);
+    INFO("seed " << seed << ": direct " << crossing.separation_violation_once_apart
+                 << " m^2, separated " << kept.separation_violation_once_apart << " m^2");
+    CHECK(separated.Placement().sites == direct.Placement().sites);
+    CHECK(crossing.separation_violation_once_apart > 10.0);
+    CHECK(kept.separation_violation_once_apart == 0.0);
+    CHECK(kept.pairs_never_apart == 0);
+    CHECK(kept.contact_events == 0);
+  }
+}

@@ -7,9 +7,11 @@
 #include "sites/assignment.hpp"
 #include "sites/grid_planner.hpp"
 #include "sites/random_planner.hpp"
+#include "sites/separation_keeper.hpp"
 #include "sites/site_planner.hpp"
 #include "support/paper_fig5.hpp"
 #include "support/scripted_planner.hpp"
+#include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/random.hpp"
@@ -174,4 +176,76 @@ TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint",
     // Golden value recorded from this build; a change means the mission is no longer the same.
     if (std::string(name) == "grid") CHECK(Fingerprint(a) == 10004999335562316522ULL);
   }
+}
+
+TEST_CASE("the separation keeper parts crossing drives and never closes a pair in", "[sites]") {
+  // Six single integrators swap ends of a line (0 <-> 5, 1 <-> 4, 2 <-> 3), straight through one
+  // another, and two more start 3 m apart with sites 40 m apart: kept apart, no pair that starts
+  // apart ever comes within r_i + r_l, and the close pair only ever moves apart.
+  const double dt = 0.1;
+  const sim::DiscreteDynamics dynamics =
+      sim::Discretize(sim::VehicleDynamics::SingleIntegrator(5.0), dt);
+  std::vector<Eigen::Vector2d> starts, sites;
+  for (int i = 0; i < 6; ++i) starts.emplace_back(15.0 * i, 0.0);
+  for (int i = 0; i < 6; ++i) sites.push_back(starts[5 - i]);
+  starts.emplace_back(40.0, 60.0);
+  starts.emplace_back(43.0, 60.0);
+  sites.emplace_back(20.0, 60.0);
+  sites.emplace_back(60.0, 60.0);
+  const int n = static_cast<int>(starts.size());
+  const std::vector<double> radii(n, 5.0);
+  std::vector<planners::SiteTracker> trackers;
+  for (const Eigen::Vector2d& site : sites) {
+    trackers.emplace_back(dynamics, 1e-3);
+    trackers.back().SetSite(site);
+  }
+  std::vector<int> priority(n);
+  std::iota(priority.begin(), priority.end(), 0);
+  const planners::SeparationKeeper keeper(std::vector<sim::DiscreteDynamics>(n, dynamics), radii,
+                                          priority);
+  const auto fly = [&](bool kept) {
+    std::vector<Eigen::VectorXd> states;
+    for (const Eigen::Vector2d& p : starts) states.emplace_back(p);
+    std::vector<std::vector<Eigen::Vector2d>> positions(1, starts);
+    std::vector<Eigen::Vector2d> controls(n);
+    for (int k = 0; k < 400; ++k) {
+      for (int i = 0; i < n; ++i) controls[i] = trackers[i].Control(states[i]);
+      if (kept) keeper.Filter(states, controls);
+      for (int i = 0; i < n; ++i) {
+        CHECK(controls[i].cwiseAbs().maxCoeff() <= 1.0);
+        states[i] = dynamics.ad * states[i] + dynamics.bd * controls[i];
+      }
+      positions.emplace_back();
+      for (const Eigen::VectorXd& s : states) positions.back().push_back(s.head<2>());
+    }
+    return positions;
+  };
+  const auto straight = fly(false);
+  const auto kept = fly(true);
+  CHECK(planners::SeparationViolationOnceApart(straight, radii).violation > 50.0);
+  const planners::SeparationOnceApart apart = planners::SeparationViolationOnceApart(kept, radii);
+  CHECK(apart.violation == 0.0);
+  CHECK(apart.pairs_never_apart == 0);
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    CHECK((kept[k][6] - kept[k][7]).norm() >= (kept[k - 1][6] - kept[k - 1][7]).norm());
+  }
+}
+
+TEST_CASE("separation once apart counts a pair from the step it first parts", "[sites]") {
+  // FoVs of 5 m, all three overlapping at the start. Pair (0, 1) starts 4 m apart, parts at
+  // step 2 (10 m) and closes to 8 m at step 3: that counts. Pair (0, 2) starts 7.2 m apart and
+  // parts at step 1; pair (1, 2) stays 6 m apart and never parts.
+  const std::vector<double> radii(3, 5.0);
+  const std::vector<std::vector<Eigen::Vector2d>> positions = {
+      {{0, 0}, {4, 0}, {4, 6}},
+      {{-5, 0}, {4, 0}, {4, 6}},
+      {{-6, 0}, {4, 0}, {4, 6}},
+      {{-4, 0}, {4, 0}, {4, 6}},
+  };
+  const planners::SeparationOnceApart apart =
+      planners::SeparationViolationOnceApart(positions, radii);
+  CHECK(apart.violation == Approx(36.0));  // (0, 1) at step 3: 100 - 8^2
+  CHECK(apart.pairs_never_apart == 1);     // (1, 2)
+  // The plain maximum counts the start's overlaps as well: (0, 1) at the start, 100 - 16.
+  CHECK(planners::MaxSeparationViolation(positions[0], radii) == Approx(84.0));
 }

@@ -3,6 +3,7 @@
 // run it keeps, monotone merit within a round on both levels, the same bits on one thread and
 // on two. The ControlProblem they run on is tested in test_control_problem.cpp.
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -108,8 +109,8 @@ TEST_CASE("coarse-to-fine vim never lowers the merit within a round, on either l
 
 TEST_CASE("vim plans the same bits on one thread and on two", "[vim]") {
   // One sensor 12 m from a still target's mean: the first run suffices. Four around it stack
-  // on the mean first and need the restart (VimSettings::restart_loss). With two threads the
-  // restart runs from the outset, and is stopped in the first case.
+  // on the mean first and need the restart. Every evaluation of both is split over two threads
+  // (ControlProblem::SplitEvaluations), whose sums add up in the one-thread order.
   const bool needs_restart = GENERATE(false, true);
   sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 10.0);
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(88, 100), Eigen::Vector2d(112, 100),
@@ -141,4 +142,53 @@ TEST_CASE("vim plans the same bits on one thread and on two", "[vim]") {
   CHECK(two.iterations == one.iterations);
   CHECK(two.evaluations == one.evaluations);
   CHECK(two.value.merit == one.value.merit);
+}
+
+TEST_CASE("sensors stacked past J = 1 raise the weight, or end a run that can restart", "[vim]") {
+  // Four sensors 8 m around a still target's mean, its mass within a FoV, apart at the start.
+  // At a weight too small to keep them apart they crowd onto the mean, each P_d near 1, until J
+  // passes 1, which FoVs that do not overlap cannot hold. The round ends there: a run with a
+  // restart to go to ends with it; one without raises the weight until the sensors part, and
+  // ends at J <= 1.
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 1.0, 0.05, 2.0);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(108, 100), Eigen::Vector2d(92, 100),
+                                   Eigen::Vector2d(100, 108), Eigen::Vector2d(100, 92)}) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(8.0);
+    sensor.initial_position = p;
+    scenario.sensors.push_back(sensor);
+  }
+  const int steps = scenario.NumSteps();
+  const planners::PlanningContext context(scenario);
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                         steps, 1e-4, 1);
+  const planners::ControlPlan zero(steps, std::vector<Eigen::Vector2d>(4, Eigen::Vector2d::Zero()));
+  REQUIRE(problem.MaxViolation(zero) == 0.0);
+  REQUIRE(problem.Evaluate(zero, planners::SeparationMultipliers{}).coverage < 1.0);
+  planners::VimSettings settings;
+  settings.initial_rho = 1e-7;
+  settings.max_rounds = 20;
+  const planners::VimResult given_up = planners::RunVimOnce(problem, zero, settings, 0.0);
+  CHECK(given_up.rounds == 1);
+  CHECK(given_up.iterations < settings.max_iterations);
+  CHECK(given_up.value.coverage > planners::kSeparatedCoverageBound);
+  const planners::VimResult parted = planners::RunVimOnce(problem, zero, settings);
+  INFO("rho " << parted.multipliers.rho << ", J " << parted.value.coverage);
+  CHECK(parted.multipliers.rho >= 1e4 * settings.initial_rho);
+  CHECK(parted.value.max_violation <= settings.max_violation);
+  CHECK(parted.value.coverage <= planners::kSeparatedCoverageBound);
+  // Each accepted iterate above the bound ends its round (the next record starts the next).
+  const auto starts_round = [&](std::size_t j) {
+    return std::find(parted.round_starts.begin(), parted.round_starts.end(), static_cast<int>(j)) !=
+           parted.round_starts.end();
+  };
+  for (std::size_t j = 0; j + 1 < parted.coverage_history.size(); ++j) {
+    if (parted.coverage_history[j] <= planners::kSeparatedCoverageBound || starts_round(j)) {
+      continue;
+    }
+    const bool ends_round = starts_round(j + 1);
+    INFO("record " << j);
+    CHECK(ends_round);
+  }
 }

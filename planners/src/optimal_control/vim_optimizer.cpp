@@ -62,14 +62,15 @@ void Record(VimResult& result, const ProblemValue& value, double control_change 
 }
 
 // An accepted iteration: counted, reported, and whether it stacked the sensors (J past the
-// bound of separated FoVs).
+// bound of separated FoVs while the separation is violated: pairs that start too close may
+// overlap while they part, and then J may pass it legitimately).
 bool Accepted(VimResult& result, const ProblemValue& value, double rho,
               const VimSettings& settings) {
   ++result.iterations;
   if (settings.progress) {
     settings.progress({result.iterations, value.coverage, value.max_violation, rho});
   }
-  return value.coverage > kSeparatedCoverageBound;
+  return value.coverage > kSeparatedCoverageBound && value.max_violation > settings.max_violation;
 }
 
 // One round at fixed multipliers: the relaxed eq. 23 iteration.

@@ -93,16 +93,17 @@ struct VimResult {
 };
 
 // For FoVs that do not overlap, sum_i P_d(i, t) is the probability that some FoV holds the
-// target, so J on the planner grid is at most 1: an iterate above that has sensors sharing
-// probability, stacked beyond what parting them can keep.
+// target, so J on the planner grid is at most 1: an iterate above that which breaks the
+// separation has sensors sharing probability, stacked beyond what parting them can keep.
 constexpr double kSeparatedCoverageBound = 1.0;
 
 // One augmented-Lagrangian run from `initial` at settings.initial_rho (or from `multipliers`,
 // their weight included, when given). It gives up after a later round whose J is below
 // `give_up_below` while the separation is still violated: parting the sensors rarely wins
 // coverage back, so RunVim's restart is then the better use of the time. A round ends as soon
-// as an iterate's J passes kSeparatedCoverageBound: the weight was too small to keep the sensors
-// from stacking, so it grows 10x, or, with a restart to go to, the run gives up there.
+// as an iterate that breaks the separation has J past kSeparatedCoverageBound: the weight was
+// too small to keep the sensors from stacking, so it grows 10x, or, with a restart to go to,
+// the run gives up there.
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
                      const VimSettings& settings,
                      double give_up_below = -std::numeric_limits<double>::infinity(),

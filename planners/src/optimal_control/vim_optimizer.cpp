@@ -20,6 +20,16 @@ Eigen::VectorXd Flatten(const ControlPlan& u) {
   return x;
 }
 
+// x <- -u, flattened like Flatten, into x's own storage (an objective's gradient, every call).
+void FlattenNegated(const ControlPlan& u, Eigen::VectorXd& x) {
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  x.resize(static_cast<Eigen::Index>(2 * n * u.size()));
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      x.segment<2>(static_cast<Eigen::Index>(2 * (k * n + i))) = -u[k][i];
+  }
+}
+
 void Unflatten(const Eigen::VectorXd& x, ControlPlan& u) {
   const std::size_t n = u.empty() ? 0 : u[0].size();
   for (std::size_t k = 0; k < u.size(); ++k) {
@@ -134,7 +144,7 @@ RoundEnd QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipl
   const BoxObjective negative_merit = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     Unflatten(x, u);
     last = problem.Evaluate(u, multipliers, g ? &grad : nullptr);
-    if (g) *g = -Flatten(grad);
+    if (g) FlattenNegated(grad, *g);
     return -last.merit;
   };
   BoxQuasiNewtonSettings qn;

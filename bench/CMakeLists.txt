@@ -28,6 +28,13 @@ target_include_directories(bench_control_problem PRIVATE ${PROJECT_SOURCE_DIR}/p
 target_compile_definitions(bench_control_problem PRIVATE
                            TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One closed-loop vim re-plan on the belief's predictive, n = 20 (docs/closed-loop.md, "Cost").
+# White-box: planners/src.
+add_executable(bench_replan bench_replan.cpp)
+target_link_libraries(bench_replan PRIVATE trackcover::planners trackcover::sim
+                                           benchmark::benchmark trackcover_warnings)
+target_include_directories(bench_replan PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_compile_definitions(bench_replan PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Not a timing benchmark: prints the tables of docs/baselines.md on paper_fig5 through
 # planners::FlyPlan (formerly the hidden test cases "[.baselines]" and "[.tuning]", which
@@ -42,3 +49,13 @@ target_link_libraries(bench_baseline_table PRIVATE trackcover::planners trackcov
 target_include_directories(bench_baseline_table PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_baseline_table PRIVATE
                            TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a timing benchmark of Google's kind: the direct comparison's tables and figure (the paper's
+# VIM against the default and the baselines; CPU per iteration against n and K with fitted
+# slopes; J against CPU time), docs/benchmarks.md, "The paper's VIM and the direct methods".
+# White-box: planners/src.
+#   build/bin/bench_direct paper | growth | figure DIR
+add_executable(bench_direct bench_direct.cpp)
+target_link_libraries(bench_direct PRIVATE trackcover::planners trackcover::sim trackcover_warnings)
+target_include_directories(bench_direct PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_compile_definitions(bench_direct PRIVATE TRACKCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,9 @@ add_executable(test_sim
   sim/test_resources.cpp
   sim/test_output_files.cpp
   sim/test_temporaries.cpp
+  sim/test_target_belief.cpp
+  sim/test_sensor_model.cpp
+  sim/test_belief_regularisation.cpp
 )
 target_link_libraries(test_sim PRIVATE trackcover::sim Catch2::Catch2WithMain trackcover_warnings)
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,6 +38,8 @@ add_executable(test_planners
   planners/test_vim.cpp
   planners/test_control_problem.cpp
   planners/test_vim_optimizer.cpp
+  planners/test_closed_loop.cpp
+  planners/test_paper_vim.cpp
 )
 target_link_libraries(test_planners PRIVATE trackcover::planners trackcover::eval Catch2::Catch2WithMain
                                             trackcover_warnings)
@@ -105,6 +110,7 @@ add_executable(test_montecarlo
   montecarlo/test_shared_motion.cpp
   montecarlo/test_journal.cpp
   montecarlo/test_summary.cpp
+  montecarlo/test_closed_loop.cpp
 )
 target_link_libraries(test_montecarlo PRIVATE trackcover::eval Catch2::Catch2WithMain
                                               trackcover_warnings)

@@ -159,7 +159,8 @@ CLI::App* AddRun(CLI::App& app, RunOptions& o, Conversions& conversions) {
   AddOverrides(*cmd, o.overrides, conversions,
                "seed of initial positions, target tracks and planner randomness");
   AddValue(*cmd, "--out", o.out, "output directory (default out/<scenario>_<planner>_seed<S>)");
-  conversions.Int(*cmd, "--targets", o.targets, 1, 1000000, "number of sampled target tracks");
+  conversions.Int(*cmd, "--targets", o.targets, 1, 1000000,
+                  "number of sampled target tracks (default: the scenario's targets)");
   cmd->add_flag("--force", o.force, "allow an output directory that already holds files");
   AddValue(*cmd, "--video", o.video.video, "also render the mission to this H.264 MP4");
   AddValue(*cmd, "--frames", o.video.frames, "also write every frame as PNG into DIR");
@@ -187,6 +188,12 @@ CLI::App* AddMonteCarlo(CLI::App& app, MonteCarloOptions& o, Conversions& conver
   conversions.Seed(*cmd, o.seed, "base seed S (default: the scenario's seed)");
   AddValue(*cmd, "--conditions", o.subset,
            "evaluate only these condition indices, e.g. 0-9,17 (default: all N)");
+  AddValue(*cmd, "--loop", o.loop,
+           "open: each planner flown once per condition and measured against the M tracks; "
+           "closed: one mission per track, the planner reacting to the sensors' reports "
+           "(labelled NAME:closed); both")
+      ->capture_default_str()
+      ->type_name("open|closed|both");
   conversions.Int(*cmd, "--threads", o.threads, 0, 4096,
                   "worker threads per process (default: the cores, shared among the MPI ranks "
                   "on a node); results do not depend on it");
@@ -299,6 +306,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   } else if (montecarlo_cmd->parsed()) {
     if (montecarlo.resume && montecarlo.force) {
       return Refuse("--resume continues a run and --force starts one over: pick one");
+    }
+    if (montecarlo.loop != "open" && montecarlo.loop != "closed" && montecarlo.loop != "both") {
+      return Refuse("--loop: expected open, closed or both, got " + Quote(montecarlo.loop));
     }
     parsed.command = montecarlo;
   } else if (plan_cmd->parsed()) {

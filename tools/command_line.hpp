@@ -36,7 +36,7 @@ struct RunOptions {
   std::string file;
   ScenarioOverrides overrides;
   std::string out;
-  int targets = 1;
+  int targets = 0;  // 0: the scenario's targets (Scenario::NumTargets)
   bool force = false;
   VideoRequest video;
 };
@@ -48,6 +48,7 @@ struct MonteCarloOptions {
   int targets = 1000;
   std::optional<std::uint64_t> seed;
   std::string subset;
+  std::string loop = "open";  // open, closed or both (checked when parsed)
   int threads = 0;
   std::string out;
   bool resume = false;

@@ -87,6 +87,8 @@ std::string CompareHeaders(const JournalHeader& journal, const JournalHeader& ru
   note("initial conditions", std::to_string(journal.spec.num_conditions),
        std::to_string(run.spec.num_conditions));
   note("targets", std::to_string(journal.spec.num_targets), std::to_string(run.spec.num_targets));
+  note("targets per mission", std::to_string(journal.spec.targets_per_mission),
+       std::to_string(run.spec.targets_per_mission));
   note("seed", std::to_string(journal.spec.base_seed), std::to_string(run.spec.base_seed));
   if (journal.conditions != run.conditions) {  // compared whole, shown shortened
     diff += "conditions: the journal has " + JoinInts(journal.conditions) + ", this run " +
@@ -105,6 +107,7 @@ std::string EncodeHeader(const JournalHeader& header) {
   for (const std::string& name : header.spec.planners) w.Str(name);
   w.U64(static_cast<std::uint64_t>(header.spec.num_conditions));
   w.U64(static_cast<std::uint64_t>(header.spec.num_targets));
+  w.U64(static_cast<std::uint64_t>(header.spec.targets_per_mission));
   w.U64(header.spec.base_seed);
   w.U64(header.conditions.size());
   for (int c : header.conditions) w.U64(static_cast<std::uint64_t>(c));
@@ -123,6 +126,7 @@ JournalHeader DecodeHeader(std::string_view payload) {
   for (std::uint64_t p = 0; p < planners; ++p) header.spec.planners.push_back(r.Str());
   header.spec.num_conditions = static_cast<int>(r.U64());
   header.spec.num_targets = static_cast<int>(r.U64());
+  header.spec.targets_per_mission = static_cast<int>(r.U64());
   header.spec.base_seed = r.U64();
   for (std::uint64_t c : r.U64s()) header.conditions.push_back(static_cast<int>(c));
   header.num_steps = static_cast<int>(r.U64());
@@ -148,6 +152,10 @@ std::string EncodeCondition(const ConditionOutcome& outcome) {
     w.U64s(p.counts.inside);
     w.U64s(p.counts.detected);
     w.U64s(p.counts.excess);
+    w.U64s(p.detections.first_report);
+    w.U64s(p.detections.kept_steps);
+    w.U64(p.detections.flights);
+    w.U64(p.detections.false_detections);
   }
   return w.Take();
 }
@@ -173,6 +181,10 @@ ConditionOutcome DecodeCondition(std::string_view payload) {
     p.counts.inside = r.U64s();
     p.counts.detected = r.U64s();
     p.counts.excess = r.U64s();
+    p.detections.first_report = r.U64s();
+    p.detections.kept_steps = r.U64s();
+    p.detections.flights = r.U64();
+    p.detections.false_detections = r.U64();
     outcome.planners.push_back(std::move(p));
   }
   if (!r.AtEnd()) throw std::runtime_error("condition record: trailing bytes");

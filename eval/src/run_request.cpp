@@ -75,7 +75,7 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
   namespace limits = sim::limits;
   const double conditions = static_cast<double>(header.conditions.size());
   const double planners = static_cast<double>(header.spec.planners.size());
-  const double targets = header.spec.num_targets;
+  const double targets = header.spec.Tracks();
   const double steps = scenario.NumSteps();
   const double workers = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   if (conditions * planners > limits::kMaxPlans) {
@@ -96,8 +96,22 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
                           sim::DescribeCount(limits::kMaxTrackSteps) +
                           ": use fewer --targets or --initial-conditions");
   }
+  double closed = 0.0;
+  for (const std::string& label : header.spec.planners) closed += ParseLabel(label).closed;
+  const double missions = header.spec.num_targets;
+  const double mission_steps = conditions * closed * missions * steps;
+  if (mission_steps > limits::kMaxMissionSteps) {
+    throw sim::InputError(
+        "--targets: " + sim::DescribeCount(conditions) + " conditions x " +
+        sim::DescribeCount(closed) + " closed-loop planners x " + sim::DescribeCount(missions) +
+        " missions x " + sim::DescribeCount(steps) +
+        " steps = " + sim::DescribeCount(mission_steps) + " world steps, more than the limit of " +
+        sim::DescribeCount(limits::kMaxMissionSteps) +
+        ": use fewer --targets or --initial-conditions");
+  }
   const double bytes = workers * (steps + 1) * targets * limits::kTrackStepBytes +
-                       conditions * planners * steps * limits::kOutcomeStepBytes;
+                       conditions * planners * steps * limits::kOutcomeStepBytes +
+                       conditions * planners * targets * limits::kOutcomeTargetBytes;
   if (bytes > limits::kMemoryBytes) {
     throw sim::InputError("--targets: " + sim::DescribeCount(workers) + " workers x " +
                           sim::DescribeCount(targets) + " tracks x " +
@@ -107,6 +121,8 @@ void CheckMonteCarloSize(const sim::Scenario& scenario, const JournalHeader& hea
                           sim::DescribeBytes(limits::kMemoryBytes) +
                           ": use fewer --targets, --threads or --initial-conditions");
   }
+  // A closed-loop mission's world keeps a belief per target for the planners that read one.
+  if (closed > 0) sim::CheckBeliefResources(scenario, scenario.NumTargets());
   sim::CheckMarginalTable(scenario, scenario.NumSteps(), threads);
 }
 

@@ -1,8 +1,9 @@
 #include "greedy/greedy_planner.hpp"
 
-#include <cstdlib>
+#include <cmath>
 #include <sstream>
 
+#include "closed_loop/predictive.hpp"
 #include "sites/assignment.hpp"
 #include "sites/site_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
@@ -10,8 +11,8 @@
 namespace trackcover::planners {
 
 GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options,
-                             bool separated_transit)
-    : context_(context), options_(options), separated_transit_(separated_transit) {
+                             bool separated_transit, LoopSettings loop)
+    : context_(context), options_(options), separated_transit_(separated_transit), loop_(loop) {
   // The per-scenario tables are shared precomputation: built when the planner is made, so a
   // Setup's time is its own placement only. The key names every option the tables depend on,
   // exactly (threads only sets how they are built).
@@ -27,16 +28,30 @@ GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions optio
 
 void GreedyPlanner::Setup(const sim::Scenario& scenario,
                           std::span<const Eigen::VectorXd> initial_states) {
-  const int n = scenario.NumSensors();
-  std::vector<Eigen::Vector2d> starts;
-  for (const Eigen::VectorXd& s : initial_states) starts.push_back(s.head<2>());
+  scenario_ = scenario;
+  report_ = {};
   std::function<void(int, double)> on_site;
   if (context_.WantsProgress()) {
     on_site = [this](int placed, double objective) {
       context_.ReportProgress({"placing sites", placed, objective, 0.0});
     };
   }
-  placement_ = precomputation_->Place(scenario, starts, on_site);
+  Deploy(*precomputation_, 0, initial_states, on_site);
+  report_.iterations = scenario.NumSensors();  // one placement per site
+  report_.objective_history = placement_.objective;
+  if (!loop_.closed) return;
+  predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid());
+  schedule_ = ReplanSchedule(loop_.PeriodSteps(scenario), loop_.SpacingSteps(scenario), 1, true);
+}
+
+void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
+                           std::span<const Eigen::VectorXd> states,
+                           const std::function<void(int, double)>& on_site) {
+  const sim::Scenario& scenario = scenario_;
+  const int n = static_cast<int>(states.size());
+  std::vector<Eigen::Vector2d> starts;
+  for (const Eigen::VectorXd& s : states) starts.push_back(s.head<2>());
+  placement_ = precomputation.Place(scenario, starts, on_site);
 
   // kArrival keeps the vehicle each site was chosen for (its value assumed that vehicle's
   // arrival); kHorizon sites belong to nobody and go by minimum total travel, as grid/random.
@@ -52,17 +67,6 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
     }
   }
 
-  if (separated_transit_ && std::getenv("H4SQ")) {
-    Eigen::MatrixXd cost(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) cost(i, j) = (starts[i] - placement_.sites[j]).squaredNorm();
-    const std::vector<int> site_of_vehicle = MinCostAssignment(cost);
-    for (int i = 0; i < n; ++i) {
-      assigned_sites_[i] = placement_.sites[site_of_vehicle[i]];
-      vehicle_of_site[site_of_vehicle[i]] = i;
-      placement_.vehicles[site_of_vehicle[i]] = -1;
-    }
-  }
   trackers_.clear();
   std::vector<sim::DiscreteDynamics> dynamics;
   std::vector<double> radii;
@@ -81,22 +85,22 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
     }
     keeper_.emplace(dynamics, radii, std::move(priority));
   }
-  // The contact-free rollout of the same feedback that Act applies.
-  planned_.assign(n, {});
-  std::vector<Eigen::VectorXd> states(initial_states.begin(), initial_states.end());
+  // The path flown so far stays; the rest is the contact-free rollout of the same feedback that
+  // Act applies.
+  planned_.resize(n);
+  std::vector<Eigen::VectorXd> rolled(states.begin(), states.end());
   std::vector<Eigen::Vector2d> controls(n);
-  for (int i = 0; i < n; ++i) planned_[i].push_back(states[i].head<2>());
-  for (int k = 0; k < scenario.NumSteps(); ++k) {
-    Controls(states, controls);
+  for (int i = 0; i < n; ++i) {
+    planned_[i].resize(step);
+    planned_[i].push_back(rolled[i].head<2>());
+  }
+  for (int k = step; k < scenario.NumSteps(); ++k) {
+    Controls(rolled, controls);
     for (int i = 0; i < n; ++i) {
-      states[i] = dynamics[i].ad * states[i] + dynamics[i].bd * controls[i];
-      planned_[i].push_back(states[i].head<2>());
+      rolled[i] = dynamics[i].ad * rolled[i] + dynamics[i].bd * controls[i];
+      planned_[i].push_back(rolled[i].head<2>());
     }
   }
-
-  report_ = {};
-  report_.iterations = n;  // one placement per site
-  report_.objective_history = placement_.objective;
   report_.max_constraint_violation = MaxSeparationViolation(assigned_sites_, radii);
 }
 
@@ -106,7 +110,30 @@ void GreedyPlanner::Controls(std::span<const Eigen::VectorXd> states,
   if (keeper_) keeper_->Filter(states, controls);
 }
 
+namespace {
+
+// A re-plan's candidates are this many times sparser than Setup's (each is refined by the same
+// compass search): a quarter of the columns and of the placement's scan, which is most of a
+// re-plan's time on paper_fig5 (docs/closed-loop.md, "Greedy").
+constexpr double kReplanSpacing = 2.0;
+
+}  // namespace
+
+void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
+  // The predictive at the middle of every column block of the remaining horizon, each standing
+  // for its block's world steps.
+  const int k = observation.step;
+  const int block =
+      std::max(1, static_cast<int>(std::lround(kGreedyBlockSeconds / scenario_.time_step)));
+  const int times = (scenario_.NumSteps() - k + block - 1) / block;
+  const sim::FastCoverage predictive = ObservedPredictive(
+      observation, predictive_grid_, StepTimes(scenario_, k, block, times), scenario_.seed);
+  Deploy(precomputation_->Revalued(predictive, block, kReplanSpacing * options_.grid_spacing), k,
+         observation.vehicle_states);
+}
+
 void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {
+  if (loop_.closed && schedule_.Due(observation)) ReplanOnBelief(observation);
   Controls(observation.vehicle_states, controls);
 }
 
@@ -174,9 +201,10 @@ PlannerEntry GreedyPlannerEntry(const std::string& default_transit) {
     options.refine_tolerance = values.Double("refine_tolerance");
     options.control_weight = values.Double("control_weight");
     options.threads = context.threads() > 0 ? context.threads() : 1;
-    return std::make_unique<GreedyPlanner>(context, options,
-                                           values.Choice("transit") == "separated");
+    return std::make_unique<GreedyPlanner>(
+        context, options, values.Choice("transit") == "separated", ReadLoopSettings(values));
   };
+  DeclareClosedLoop(entry);
   return entry;
 }
 

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "closed_loop/predictive.hpp"
+#include "optimal_control/belief_replan.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/sim/world.hpp"
 
 namespace trackcover::planners {
 
-std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners) {
+std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& init_planners,
+                                            bool closed_loop) {
   std::vector<std::string> init_choices;
   for (const PlannerEntry& entry : init_planners) init_choices.push_back(entry.name);
   init_choices.push_back("zero");
@@ -38,13 +41,7 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
        1e6,
        {},
        "LQR control weight of the feedback that tracks the plan when contacts push a vehicle"},
-      {"replan_period",
-       ParamType::kDouble,
-       "0",
-       0.0,
-       1e9,
-       {},
-       "receding horizon: re-plan from the observed states every this many seconds (0: never)"},
+      ReplanPeriodParam(closed_loop),
   };
 }
 
@@ -64,6 +61,11 @@ int OptimalControlPlanner::PlanSteps(const sim::Scenario& scenario, const ParamV
   return steps;
 }
 
+void OptimalControlPlanner::CheckParams(const sim::Scenario& scenario, const ParamValues& values) {
+  PlanSteps(scenario, values);
+  CheckLoopSettings(scenario, values, /*open_loop_replans=*/true);
+}
+
 PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const ParamValues& values) {
   // Setup's tables (the planner grid's marginals and P_d fields, the world's marginals); the
   // `init` baselines (greedy, potential) need only the world's marginals.
@@ -73,7 +75,8 @@ PrecomputationNeeds OptimalControlNeeds(const sim::Scenario& scenario, const Par
 
 OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningContext& context,
                                              const ParamValues& values, PlanOptimiser optimiser,
-                                             InitialGuessPlanners init_planners)
+                                             InitialGuessPlanners init_planners,
+                                             BeliefReplan belief_replan)
     : name_(std::move(name)),
       context_(context),
       optimiser_(std::move(optimiser)),
@@ -81,15 +84,16 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
       alpha_(values.Double("alpha")),
       init_(values.Choice("init")),
       feedback_weight_(values.Double("feedback_weight")),
-      replan_period_(values.Double("replan_period")) {
-  plan_steps_ = PlanSteps(context.scenario(), values);
-  hold_ = context.scenario().NumSteps() / plan_steps_;
-  if (replan_period_ > 0.0) {
-    // Re-plan only on the planner grid, so the remaining horizon reuses its time marginals.
-    const int world =
-        std::max(1, static_cast<int>(std::lround(replan_period_ / context.scenario().time_step)));
-    replan_every_ = ((world + hold_ - 1) / hold_) * hold_;
-  }
+      loop_(ReadLoopSettings(values)),
+      belief_replan_(std::move(belief_replan)) {
+  const sim::Scenario& scenario = context.scenario();
+  plan_steps_ = PlanSteps(scenario, values);
+  hold_ = scenario.NumSteps() / plan_steps_;
+  // Re-plan only on the planner grid, so the remaining horizon keeps its intervals (and, in
+  // open loop, reuses the prior's time marginals).
+  const int world = loop_.PeriodSteps(scenario);
+  const int every = ((world + hold_ - 1) / hold_) * hold_;  // 0: never
+  schedule_ = ReplanSchedule(every, loop_.SpacingSteps(scenario), hold_, loop_.closed);
 }
 
 std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
@@ -205,15 +209,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
-  report_.iterations += result.iterations;
-  report_.converged = result.converged;
-  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
-    to.insert(to.end(), from.begin(), from.end());
-  };
-  append(report_.objective_history, result.objective_history);
-  append(report_.coverage_history, result.coverage_history);
-  append(report_.violation_history, result.violation_history);
-  append(report_.control_change_history, result.control_change_history);
+  Account(result);
   const int from_step = first_plan_step * hold_;
   const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
   const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
@@ -225,7 +221,10 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
       final_violation <= kSeparatedViolation && problem.MaxViolation(initial) > kSeparatedViolation;
   const bool keep_start = final_j < start_j && !separates;
   if (kept_start) *kept_start = keep_start;
-  if (keep_start) report_.fallback = "start (" + init_ + ", block means on the planner grid)";
+  if (first_plan_step == 0) {
+    report_.fallback = keep_start ? "start" : "";
+    report_.optimised_objective = final_j;
+  }
   // (*separated_start: the plan won by separating the start, so the baseline's own controls,
   // which overlap as the start does, are no better.)
   if (planned_j) *planned_j = keep_start ? start_j : final_j;
@@ -233,6 +232,19 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
   ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
   report_.max_constraint_violation = keep_start ? problem.MaxViolation(flown) : final_violation;
   return flown;
+}
+
+void OptimalControlPlanner::Account(const OptimisedPlan& result) {
+  report_.iterations += result.iterations;
+  report_.converged = result.converged;
+  report_.solver_status = result.solver_status;
+  const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  append(report_.objective_history, result.objective_history);
+  append(report_.coverage_history, result.coverage_history);
+  append(report_.violation_history, result.violation_history);
+  append(report_.control_change_history, result.control_change_history);
 }
 
 void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
@@ -260,10 +272,14 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   if (!baseline_world_controls_.empty() && !separated_start &&
       WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
-    report_.fallback = "start (" + init_ + "'s own controls)";
+    plan_ = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
+    report_.fallback = "start";
     FallBackIfOverlapping(scenario, initial_states, baseline_world_controls_, 1, false);
   } else {
     FallBackIfOverlapping(scenario, initial_states, plan_, hold_, !kept_start);
+  }
+  if (loop_.closed) {
+    predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid(), belief_replan_.cell);
   }
   report_.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - own).count();
@@ -276,17 +292,38 @@ void OptimalControlPlanner::Act(const sim::Observation& observation,
     return;
   }
   const int k = observation.step;
-  if (replan_every_ > 0 && k > 0 && k % replan_every_ == 0) {
-    const int first = k / hold_;
-    ControlPlan tail(plan_.begin() + first, plan_.end());
-    const ControlPlan replanned =
-        Plan(scenario_, observation.vehicle_states, first, std::move(tail));
-    std::copy(replanned.begin(), replanned.end(), plan_.begin() + first);
-    tracker_.Replace(k, observation.vehicle_states, replanned);
+  if (schedule_.Due(observation)) {
+    if (loop_.closed) {
+      ReplanOnBelief(observation);
+    } else {
+      ReplanOnPrior(observation);
+    }
   }
   for (std::size_t i = 0; i < controls.size(); ++i) {
     controls[i] = tracker_.Control(k, static_cast<int>(i), observation.vehicle_states[i]);
   }
+}
+
+void OptimalControlPlanner::ReplanOnPrior(const sim::Observation& observation) {
+  const int first = observation.step / hold_;
+  ControlPlan tail(plan_.begin() + first, plan_.end());
+  Fly(observation, Plan(scenario_, observation.vehicle_states, first, std::move(tail)));
+}
+
+void OptimalControlPlanner::ReplanOnBelief(const sim::Observation& observation) {
+  const int first = observation.step / hold_;
+  ReplannedTail replanned =
+      ReplanTail(scenario_, observation, predictive_grid_, plan_steps_, first, belief_replan_,
+                 alpha_, ControlPlan(plan_.begin() + first, plan_.end()));
+  Account(replanned.optimised);
+  report_.max_constraint_violation = replanned.max_violation;
+  Fly(observation, std::move(replanned.controls));
+}
+
+void OptimalControlPlanner::Fly(const sim::Observation& observation, ControlPlan tail) {
+  const int k = observation.step;
+  std::copy(tail.begin(), tail.end(), plan_.begin() + k / hold_);
+  tracker_.Replace(k, observation.vehicle_states, tail, hold_);
 }
 
 std::vector<Eigen::Vector2d> OptimalControlPlanner::PlannedPath(int vehicle) const {

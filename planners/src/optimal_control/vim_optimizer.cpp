@@ -46,21 +46,6 @@ double Dot(const ControlPlan& a, const ControlPlan& b) {
   return sum;
 }
 
-// The Hamiltonian's maximiser over the box, per step and vehicle (eq. 23).
-ControlPlan HamiltonianMaximiser(const ControlPlan& costate_b, double alpha, int steps) {
-  ControlPlan target = costate_b;
-  for (auto& row : target) {
-    for (Eigen::Vector2d& u : row) {
-      if (alpha > 0.0) {
-        u = (u * (steps / (2.0 * alpha))).cwiseMax(-1.0).cwiseMin(1.0);
-      } else {
-        u = u.unaryExpr([](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); });
-      }
-    }
-  }
-  return target;
-}
-
 // How a round at fixed multipliers ended.
 enum class RoundEnd { kConverged, kIterationLimit, kStacked };
 
@@ -91,7 +76,7 @@ RoundEnd HamiltonianRound(const ControlProblem& problem, const SeparationMultipl
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
   ++result.evaluations;
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-    ControlPlan direction = HamiltonianMaximiser(costate_b, problem.Alpha(), steps);
+    ControlPlan direction = Eq23Control(costate_b, problem.Alpha(), steps);
     double max_step = 0.0;
     for (int k = 0; k < steps; ++k) {
       for (std::size_t i = 0; i < u[k].size(); ++i) {
@@ -162,6 +147,27 @@ RoundEnd QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipl
   return solved.converged ? RoundEnd::kConverged : RoundEnd::kIterationLimit;
 }
 
+// One round at fixed multipliers: the paper's iteration (paper_vim.hpp). It runs its own
+// iterations to the end, so it reports progress but is not cut short when the sensors stack.
+RoundEnd PaperRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
+                    const VimSettings& settings, ControlPlan& u, VimResult& result) {
+  int accepted = 0;
+  const PaperRoundResult round = PaperVimRound(
+      problem, multipliers, settings.paper, settings.max_iterations, u,
+      [&](const ProblemValue& value, double change) {
+        Record(result, value, change);
+        ++accepted;
+        if (settings.progress) {
+          settings.progress(
+              {result.iterations + accepted, value.coverage, value.max_violation, multipliers.rho});
+        }
+      },
+      [] {}, result.iterations);
+  result.iterations += round.iterations;
+  result.evaluations += round.evaluations;
+  return round.converged ? RoundEnd::kConverged : RoundEnd::kIterationLimit;
+}
+
 }  // namespace
 
 VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
@@ -184,9 +190,18 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
     ++result.rounds;
     VimSettings rs = settings;
     if (round > 0) rs.max_iterations = settings.round_iterations;
-    const RoundEnd end = settings.update == VimUpdate::kHamiltonian
-                             ? HamiltonianRound(problem, multipliers, rs, u, result)
-                             : QuasiNewtonRound(problem, multipliers, rs, u, result);
+    RoundEnd end = RoundEnd::kIterationLimit;
+    switch (settings.method) {
+      case VimMethod::kAdjointLbfgs:
+        end = QuasiNewtonRound(problem, multipliers, rs, u, result);
+        break;
+      case VimMethod::kHamiltonian:
+        end = HamiltonianRound(problem, multipliers, rs, u, result);
+        break;
+      case VimMethod::kPaper:
+        end = PaperRound(problem, multipliers, rs, u, result);
+        break;
+    }
     value = problem.Evaluate(u, multipliers);
     if (round == 0) result.first_round_coverage = value.coverage;
     result.converged = end == RoundEnd::kConverged && value.max_violation <= settings.max_violation;
@@ -306,21 +321,13 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   const ControlProblem coarse = problem.Coarsened(factor);
   const int n = problem.NumVehicles();
   // The start's block means, the coarse solution, then each of its controls held `factor` times.
-  ControlPlan coarse_initial(coarse.NumSteps(), std::vector<Eigen::Vector2d>(n));
-  for (int c = 0; c < coarse.NumSteps(); ++c) {
-    for (int i = 0; i < n; ++i) {
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-      for (int k = c * factor; k < (c + 1) * factor; ++k) sum += initial[k][i] / factor;
-      coarse_initial[c][i] = sum;
-    }
-  }
-  const VimResult coarse_result = RunVimOneLevel(coarse, std::move(coarse_initial), settings);
-  ControlPlan held(steps);
-  for (int k = 0; k < steps; ++k) held[k] = coarse_result.controls[k / factor];
+  const VimResult coarse_result = RunVimOneLevel(coarse, BlockMeans(initial, factor), settings);
+  ControlPlan held = Repeated(coarse_result.controls, factor, steps);
   // Same separation rows in both problems: the multipliers carry over as they are.
   // The refinement's first round costs n K per iteration: a fixed budget gives every size about
   // the same time, and small networks, whose iterations are cheap, more of them.
   VimSettings refine = Continuing(settings, coarse_result.iterations);
+  refine.paper.first_iteration = settings.paper.first_iteration + coarse_result.iterations;
   refine.max_iterations = static_cast<int>(
       std::clamp(settings.refine_budget / (static_cast<double>(n) * steps), 1.0, 1e6));
   VimResult refined = RunVimOnce(problem, held, refine, -std::numeric_limits<double>::infinity(),

@@ -1,9 +1,79 @@
 #include "optimal_control/vim_planner.hpp"
 
+#include <algorithm>
+
+#include "closed_loop/predictive.hpp"
+
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/vim_optimizer.hpp"
 
 namespace trackcover::planners {
+namespace {
+
+// Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a re-plan
+// keeps the planner grid (a control per planner interval), and runs a first round of 40
+// iterations and at most five more of 15.
+constexpr int kReplanHold = 1;
+constexpr int kReplanIterations = 40;
+constexpr int kReplanRounds = 6;
+constexpr int kReplanRoundIterations = 15;
+
+PlanOptimiser VimOptimiser(const VimSettings& settings) {
+  return [settings](const ControlProblem& problem, ControlPlan initial) {
+    VimResult r = RunVim(problem, std::move(initial), settings);
+    return OptimisedPlan{std::move(r.controls),
+                         r.iterations,
+                         r.converged,
+                         {},
+                         std::move(r.merit_history),
+                         std::move(r.coverage_history),
+                         std::move(r.violation_history),
+                         std::move(r.control_change_history)};
+  };
+}
+
+VimSettings ReadVimSettings(const ParamValues& values) {
+  VimSettings settings;
+  const std::string method = values.Choice("method");
+  settings.method = method == "paper"         ? VimMethod::kPaper
+                    : method == "hamiltonian" ? VimMethod::kHamiltonian
+                                              : VimMethod::kAdjointLbfgs;
+  settings.paper.integrals = values.Choice("integrals") == "euler" ? NestedIntegrals::kEuler
+                                                                   : NestedIntegrals::kRunningSums;
+  settings.paper.relaxation =
+      values.Choice("relaxation") == "none" ? PaperRelaxation::kNone : PaperRelaxation::kOpenLoop;
+  settings.paper.tolerance = values.Double("fixed_point_tolerance");
+  settings.max_iterations = values.Int("max_iterations");
+  settings.round_iterations = values.Int("round_iterations");
+  settings.initial_rho = values.Double("initial_rho");
+  settings.restart_rho = values.Double("restart_rho");
+  settings.max_rounds = values.Int("max_rounds");
+  settings.tolerance_merit = values.Double("tolerance");
+  settings.tolerance_control = values.Double("tolerance");
+  settings.coarse_steps = values.Int("coarse_steps");
+  settings.refine_budget = values.Double("refine_budget");
+  settings.threads = values.Int("threads");
+  return settings;
+}
+
+}  // namespace
+
+BeliefReplan VimBeliefReplan(const ParamValues& values) {
+  // A re-plan starts from the current plan, already separated: the same coverage-first run cut
+  // to a budget, replan_iterations in its first round, kReplanRounds in all, and no restart
+  // (which doubled the cost for no more time in view on paper_fig5; docs/closed-loop.md,
+  // "Defaults").
+  VimSettings settings = ReadVimSettings(values);
+  settings.max_iterations = values.Int("replan_iterations");
+  settings.round_iterations = std::min(settings.round_iterations, kReplanRoundIterations);
+  settings.max_rounds = std::min(settings.max_rounds, kReplanRounds);
+  settings.restart_rho = 0.0;
+  BeliefReplan replan;
+  replan.cell = values.Double("predictive_cell");
+  replan.hold = values.Int("replan_hold");
+  replan.optimiser = VimOptimiser(settings);
+  return replan;
+}
 
 PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                              std::optional<PlannerEntry> separated) {
@@ -12,17 +82,44 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
   entry.summary =
       "geometric-transversals optimal control (section IV): Euler-Lagrange conditions solved by "
       "a consistent variational iteration, separation by augmented Lagrangian";
-  entry.params = OptimalControlParams(init_planners);
+  entry.params = OptimalControlParams(init_planners, /*closed_loop=*/true);
   const auto shared_init = std::make_shared<const BaselinePlanners>(
       BaselinePlanners{std::move(init_planners), std::move(separated)});
-  entry.params.push_back({"update",
+  entry.params.push_back({"method",
                           ParamType::kChoice,
-                          "quasi_newton",
+                          "adjoint_lbfgs",
                           std::nullopt,
                           std::nullopt,
-                          {"quasi_newton", "hamiltonian"},
-                          "control correction towards u = sat(K B^T lambda / 2 alpha): projected "
-                          "L-BFGS on the costate gradient, or the relaxed Hamiltonian maximiser"});
+                          {"adjoint_lbfgs", "hamiltonian", "paper"},
+                          "correction towards u = sat(K B^T lambda / 2 alpha): projected L-BFGS on "
+                          "the costate (adjoint) gradient, the Hamiltonian maximiser with a line "
+                          "search, or the paper's iteration (eq. 26) with a relaxation"});
+  entry.params.push_back(
+      {"integrals",
+       ParamType::kChoice,
+       "running_sums",
+       std::nullopt,
+       std::nullopt,
+       {"running_sums", "euler"},
+       "method=paper: its nested integrals as running sums (O(n K) per "
+       "iteration) or a fresh Euler sum per time (O(n K^2), the paper's count)"});
+  entry.params.push_back({"relaxation",
+                          ParamType::kChoice,
+                          "open_loop",
+                          std::nullopt,
+                          std::nullopt,
+                          {"open_loop", "none"},
+                          "method=paper: u <- u + beta_l (u* - u) with beta_l = 2 / (l + 2) "
+                          "(Frank-Wolfe's step), or beta = 1 (the iteration as written, which "
+                          "does not converge)"});
+  entry.params.push_back({"fixed_point_tolerance",
+                          ParamType::kDouble,
+                          "1e-3",
+                          0.0,
+                          1.0,
+                          {},
+                          "method=paper: a round converges when max |u - sat(K B^T lambda / 2 "
+                          "alpha)| is at most this"});
   entry.params.push_back({"max_iterations",
                           ParamType::kInt,
                           "300",
@@ -94,43 +191,50 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
        {},
        "each evaluation of the objective split over this many threads (the same plan bit for "
        "bit; leave 1 where plans already run in parallel, as in montecarlo)"});
+  entry.params.push_back(LoopParam());
+  entry.params.push_back(ReplanSpacingParam());
+  entry.params.push_back(
+      {"predictive_cell",
+       ParamType::kDouble,
+       "0",
+       0.0,
+       1e6,
+       {},
+       "m, closed loop: cell of the grid a re-plan builds the belief's predictive and its "
+       "coverage fields on (0: the smallest FoV radius / " +
+           ShortestText(kPredictiveCellsPerRadius) +
+           ", and never below the belief grid's cell; docs/closed-loop.md measures the cost)"});
+  entry.params.push_back({"replan_hold",
+                          ParamType::kInt,
+                          std::to_string(kReplanHold),
+                          1.0,
+                          1e6,
+                          {},
+                          "closed loop: a re-plan holds each control this many planner intervals "
+                          "(more: fewer predictive times and a smaller problem, started from the "
+                          "current plan's means over the held intervals)"});
+  entry.params.push_back({"replan_iterations",
+                          ParamType::kInt,
+                          std::to_string(kReplanIterations),
+                          1.0,
+                          1e6,
+                          {},
+                          "closed loop: iterations of a re-plan's first augmented-Lagrangian "
+                          "round (warm-started: it starts near its optimum)"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
-    OptimalControlPlanner::PlanSteps(scenario, values);
+    OptimalControlPlanner::CheckParams(scenario, values);
   };
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
-    OptimalControlPlanner::PlanSteps(context.scenario(), values);
-    VimSettings settings;
-    settings.update = values.Choice("update") == "hamiltonian" ? VimUpdate::kHamiltonian
-                                                               : VimUpdate::kQuasiNewton;
-    settings.max_iterations = values.Int("max_iterations");
-    settings.round_iterations = values.Int("round_iterations");
-    settings.initial_rho = values.Double("initial_rho");
-    settings.restart_rho = values.Double("restart_rho");
-    settings.max_rounds = values.Int("max_rounds");
-    settings.tolerance_merit = values.Double("tolerance");
-    settings.tolerance_control = values.Double("tolerance");
-    settings.coarse_steps = values.Int("coarse_steps");
-    settings.refine_budget = values.Double("refine_budget");
-    settings.threads = values.Int("threads");
+    OptimalControlPlanner::CheckParams(context.scenario(), values);
+    VimSettings settings = ReadVimSettings(values);
     if (context.WantsProgress()) {
       settings.progress = [&context](const VimProgress& p) {
         context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});
       };
     }
-    return std::make_unique<OptimalControlPlanner>(
-        "vim", context, values,
-        [settings](const ControlProblem& problem, ControlPlan initial) {
-          VimResult r = RunVim(problem, std::move(initial), settings);
-          return OptimisedPlan{std::move(r.controls),
-                               r.iterations,
-                               r.converged,
-                               std::move(r.merit_history),
-                               std::move(r.coverage_history),
-                               std::move(r.violation_history),
-                               std::move(r.control_change_history)};
-        },
-        shared_init);
+    return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
+                                                   shared_init, VimBeliefReplan(values));
   };
   return entry;
 }

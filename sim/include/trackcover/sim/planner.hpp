@@ -2,12 +2,15 @@
 // The closed-loop planner interface the world calls in the first phase of every step.
 // Concrete planners and their registry live in planners/; sim only knows this contract.
 #include <Eigen/Core>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "trackcover/sim/events.hpp"
 #include "trackcover/sim/scenario.hpp"
+#include "trackcover/sim/target_belief.hpp"
 
 namespace trackcover::sim {
 
@@ -17,6 +20,11 @@ struct Observation {
   double time = 0.0;  // t_step
   std::span<const Eigen::VectorXd> vehicle_states;
   std::span<const DetectionEvent> detections_so_far;
+  // Every sensor's report at the end of the previous step (empty at step 0), and the posterior
+  // over each target learnt from every report so far (empty when the world keeps no belief).
+  std::span<const Look> last_looks;
+  std::span<const TargetBelief> beliefs;
+  bool new_detection = false;  // some sensor reported a detection at the end of the last step
 };
 
 // What a planner says about its own planning, for plan.json and benchmark logs.
@@ -31,8 +39,15 @@ struct PlanReport {
   std::vector<double> violation_history;       // max (r_i + r_l)^2 - ||s_i - s_l||^2, m^2
   std::vector<double> control_change_history;  // max |u change| of the iteration
   double plan_seconds = 0.0;                   // its own time in Setup, shared precomputation apart
-  // What it flies instead of its own plan, and why, when it falls back (empty: its own plan).
+  // Optimising planners (vim, direct): the solver's own account of why it stopped (direct:
+  // Ipopt's ApplicationReturnStatus or NLopt's result, by name); empty where there is none.
+  std::string solver_status;
+  // What it flies instead of its optimiser's own plan, and why (empty: that plan). "start" when
+  // it is the initial guess, because the optimiser's own plan ended below it; then
+  // optimised_objective, not the flown J, is the method's.
   std::string fallback;
+  // J (at the world's steps, without contacts) of the optimiser's own plan, flown or not.
+  std::optional<double> optimised_objective;
 };
 
 class Planner {
@@ -46,6 +61,13 @@ class Planner {
   // Where vehicle i intends to be over the horizon (rendering, reports); empty if reactive.
   virtual std::vector<Eigen::Vector2d> PlannedPath(int /*vehicle*/) const { return {}; }
   virtual PlanReport Report() const { return {}; }
+  // Whether Act reads Observation.beliefs: the world then keeps a particle belief per target
+  // (its cost is particles x targets x sensors per step), otherwise it keeps none.
+  virtual bool UsesBelief() const { return false; }
+  // A copy in the current state, which then acts exactly as this planner would: the Monte-Carlo
+  // closed loop sets a planner up once per condition and flies a copy per track. nullptr when
+  // the planner cannot be copied (the caller then sets up a new one).
+  virtual std::unique_ptr<Planner> Clone() const { return nullptr; }
 };
 
 }  // namespace trackcover::sim

@@ -1,12 +1,14 @@
 // One evaluation of Phi and its costate gradient (the work of one VIM iteration) on the
-// paper_fig5 model, n = 20, for K = 50 .. 500 control intervals: the running-sum costate makes
-// it O(n K), so time per K must stay flat (the paper's nested integrals would be O(n K^2)).
-// Run: build/bin/bench_control_problem (docs/vim.md).
+// paper_fig5 model: n = 20 for K = 50 .. 500 control intervals, and K = 100 for n = 50 .. 5000
+// sensors. The running-sum costate and the near-pair search make it O(n K), so time per K, and
+// per n K, must stay flat (the paper's nested integrals would be O(n K^2), all pairs O(n^2 K)).
+// Run: build/bin/bench_control_problem (docs/vim.md, docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "optimal_control/control_problem.hpp"
+#include "paper_scenario.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/sim/scenario.hpp"
 #include "trackcover/sim/scenario_loader.hpp"
@@ -15,16 +17,15 @@ using namespace trackcover;
 
 namespace {
 
-void BM_PhiAndGradient(benchmark::State& state) {
-  const int steps = static_cast<int>(state.range(0));
-  sim::Scenario scenario =
-      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml");
+// One evaluation per iteration at seed 1's starts, every sensor heading for the belief's start
+// at full speed: a plan with coverage and contacts. Counters: `per` the time over `per_units`.
+void TimeEvaluations(benchmark::State& state, const sim::Scenario& scenario, int steps,
+                     double per_units) {
   const planners::PlanningContext context(scenario);
   std::vector<Eigen::VectorXd> starts;
   for (const Eigen::Vector2d& p : sim::InitialPositions(scenario, 1)) starts.push_back(p);
   const planners::ControlProblem problem(context, scenario, starts, steps, 0, steps, 1e-4,
                                          scenario.NumSteps() / steps);
-  // Every sensor heads for the belief's start at full speed: a plan with coverage and contacts.
   planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(scenario.NumSensors()));
   for (int i = 0; i < scenario.NumSensors(); ++i) {
     const Eigen::Vector2d towards =
@@ -38,13 +39,34 @@ void BM_PhiAndGradient(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(problem.Evaluate(u, multipliers, &grad));
   }
-  // Seconds per control interval: flat in K for an O(n K) iteration.
-  state.counters["per_K"] = benchmark::Counter(
-      steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per"] = benchmark::Counter(
+      per_units, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Seconds per control interval: flat in K for an O(n K) iteration.
+void BM_PhiAndGradient(benchmark::State& state) {
+  const int steps = static_cast<int>(state.range(0));
+  TimeEvaluations(
+      state,
+      sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml"),
+      steps, steps);
+}
+
+// Seconds per sensor-interval (n K, K = 100): flat in n for an O(n K) iteration.
+void BM_PhiAndGradientSensors(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  constexpr int kSteps = 100;
+  TimeEvaluations(state, bench::PaperScenario(n), kSteps, static_cast<double>(n) * kSteps);
 }
 
 }  // namespace
 
 BENCHMARK(BM_PhiAndGradient)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PhiAndGradientSensors)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(1000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

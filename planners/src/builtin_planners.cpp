@@ -25,9 +25,9 @@ PlannerRegistry BuiltinPlanners() {
   registry.Add(std::move(random));
   registry.Add(std::move(potential));
   registry.Add(std::move(greedy));
-  // ... and greedy with its FoVs kept apart on the way is the fallback.
-  registry.Add(VimPlannerEntry(init_planners, GreedyPlannerEntry()));
-  registry.Add(DirectPlannerEntry(init_planners, GreedyPlannerEntry()));
+  // ... and greedy with its FoVs kept apart on the way is the fallback (from kKeepApartSensors).
+  registry.Add(VimPlannerEntry(init_planners, GreedyPlannerEntry("separated")));
+  registry.Add(DirectPlannerEntry(init_planners, GreedyPlannerEntry("separated")));
   return registry;
 }
 

@@ -53,6 +53,7 @@ TEST_CASE("open-loop planners fly the plans they flew before the closed loop", "
       {"vim", {}, 12903260656668641501ULL},
       {"vim", {Param("replan_period", "2")}, 18357825641311690605ULL},
       {"greedy", {}, 4104477997955200099ULL},
+      {"greedy", {Param("transit", "direct")}, 4104477997955200099ULL},
       {"potential", {}, 1368556801185064937ULL},
   };
   for (const Case& c : cases) {

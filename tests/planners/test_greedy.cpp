@@ -149,8 +149,10 @@ TEST_CASE("greedy's transits keep the FoVs apart, where straight drives cross", 
   for (const std::uint64_t seed : {1, 2}) {
     sim::Scenario condition = scenario;
     condition.seed = seed;
-    planners::GreedyPlanner separated(context, planners::GreedyOptions{}, true);
-    planners::GreedyPlanner direct(context, planners::GreedyOptions{}, false);
+    planners::GreedyPlanner separated(context, planners::GreedyOptions{},
+                                      planners::GreedyPlanner::Transit::kSeparated);
+    planners::GreedyPlanner direct(context, planners::GreedyOptions{},
+                                   planners::GreedyPlanner::Transit::kDirect);
     const planners::FlownPlan kept = planners::FlyPlan(context, separated, condition);
     const planners::FlownPlan crossing = planners::FlyPlan(context, direct, condition);
     INFO("seed " << seed << ": direct " << crossing.separation_violation_once_apart

@@ -10,9 +10,9 @@
 
 namespace trackcover::planners {
 
-GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options,
-                             bool separated_transit, LoopSettings loop)
-    : context_(context), options_(options), separated_transit_(separated_transit), loop_(loop) {
+GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options, Transit transit,
+                             LoopSettings loop)
+    : context_(context), options_(options), transit_(transit), loop_(loop) {
   // The per-scenario tables are shared precomputation: built when the planner is made, so a
   // Setup's time is its own placement only. The key names every option the tables depend on,
   // exactly (threads only sets how they are built).
@@ -77,7 +77,7 @@ void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
     trackers_.back().SetSite(assigned_sites_[i]);
   }
   keeper_.reset();
-  if (separated_transit_) {
+  if (transit_ == Transit::kSeparated || (transit_ == Transit::kAuto && n >= kKeepApartSensors)) {
     // The most valuable site's vehicle moves first; the others keep clear of it.
     std::vector<int> priority(n);
     for (int j = 0; j < n; ++j) {
@@ -141,6 +141,16 @@ std::vector<Eigen::Vector2d> GreedyPlanner::PlannedPath(int vehicle) const {
   return planned_.at(vehicle);
 }
 
+namespace {
+
+GreedyPlanner::Transit TransitOf(const std::string& choice) {
+  if (choice == "separated") return GreedyPlanner::Transit::kSeparated;
+  if (choice == "direct") return GreedyPlanner::Transit::kDirect;
+  return GreedyPlanner::Transit::kAuto;
+}
+
+}  // namespace
+
 PlannerEntry GreedyPlannerEntry(const std::string& default_transit) {
   PlannerEntry entry;
   entry.name = "greedy";
@@ -185,10 +195,11 @@ PlannerEntry GreedyPlannerEntry(const std::string& default_transit) {
        default_transit,
        std::nullopt,
        std::nullopt,
-       {"separated", "direct"},
+       {"auto", "separated", "direct"},
        "separated: on the way to their sites the vehicles keep their FoVs apart, the first "
        "placed moving first and the others giving way; direct: each drives straight to its "
-       "site, through the others"}};
+       "site, through the others; auto: separated from " +
+           std::to_string(kKeepApartSensors) + " sensors on, else direct (as before issue 21)"}};
   entry.needs = [](const sim::Scenario& scenario, const ParamValues&) {
     return PrecomputationNeeds{{scenario.NumSteps()}, {}};  // the world's marginals
   };
@@ -201,8 +212,8 @@ PlannerEntry GreedyPlannerEntry(const std::string& default_transit) {
     options.refine_tolerance = values.Double("refine_tolerance");
     options.control_weight = values.Double("control_weight");
     options.threads = context.threads() > 0 ? context.threads() : 1;
-    return std::make_unique<GreedyPlanner>(
-        context, options, values.Choice("transit") == "separated", ReadLoopSettings(values));
+    return std::make_unique<GreedyPlanner>(context, options, TransitOf(values.Choice("transit")),
+                                           ReadLoopSettings(values));
   };
   DeclareClosedLoop(entry);
   return entry;

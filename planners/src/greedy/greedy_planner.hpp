@@ -27,10 +27,12 @@ class GreedyPlanner : public sim::Planner {
   // The candidates' coverage is precomputed once per context (which outlives the planner) and
   // shared by every greedy planner of it, e.g. other initial conditions and vim's initial guess;
   // each Setup only places.
-  // separated_transit: the vehicles keep their FoVs apart on the way (SeparationKeeper), the
-  // first placed moving first; otherwise each drives straight to its site.
+  // kSeparated: the vehicles keep their FoVs apart on the way (SeparationKeeper), the first
+  // placed moving first; kDirect: each drives straight to its site; kAuto: kSeparated from
+  // kKeepApartSensors sensors on, else kDirect.
+  enum class Transit { kAuto, kSeparated, kDirect };
   GreedyPlanner(const PlanningContext& context, GreedyOptions options,
-                bool separated_transit = true, LoopSettings loop = {});
+                Transit transit = Transit::kAuto, LoopSettings loop = {});
   std::string Name() const override { return "greedy"; }
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
@@ -57,7 +59,7 @@ class GreedyPlanner : public sim::Planner {
   void ReplanOnBelief(const sim::Observation& observation);
   const PlanningContext& context_;
   GreedyOptions options_;
-  bool separated_transit_;
+  Transit transit_;
   LoopSettings loop_;
   ReplanSchedule schedule_;
   sim::Scenario scenario_;             // Setup's
@@ -71,8 +73,9 @@ class GreedyPlanner : public sim::Planner {
   sim::PlanReport report_;
 };
 
-// `default_transit`: the transit parameter's default, "separated" or "direct" (the optimal-control
-// planners' start: straight drives arrive soonest, and the optimiser does the separating).
-PlannerEntry GreedyPlannerEntry(const std::string& default_transit = "separated");
+// `default_transit`: the transit parameter's default, "auto", "separated" (the optimal-control
+// planners' fallback) or "direct" (their start: straight drives arrive soonest, and the
+// optimiser does the separating).
+PlannerEntry GreedyPlannerEntry(const std::string& default_transit = "auto");
 
 }  // namespace trackcover::planners

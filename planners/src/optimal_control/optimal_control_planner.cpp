@@ -6,6 +6,7 @@
 
 #include "closed_loop/predictive.hpp"
 #include "optimal_control/belief_replan.hpp"
+#include "sites/separation_keeper.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/sim/world.hpp"
 
@@ -162,7 +163,7 @@ void OptimalControlPlanner::FallBackIfOverlapping(const sim::Scenario& scenario,
                                                   std::span<const Eigen::VectorXd> initial_states,
                                                   const ControlPlan& flown, int hold,
                                                   bool flown_is_plan) {
-  if (!init_planners_->separated) return;
+  if (!init_planners_->separated || scenario.NumSensors() < kKeepApartSensors) return;
   // The optimiser's plan keeps apart what it imposes; a baseline's controls are judged flown.
   const bool apart = flown_is_plan
                          ? report_.max_constraint_violation <= kSeparatedViolation

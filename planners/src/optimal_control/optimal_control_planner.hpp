@@ -66,7 +66,8 @@ class OptimalControlPlanner : public sim::Planner {
                                                     std::span<const Eigen::VectorXd> states,
                                                     const ControlPlan& plan, int hold) const;
   // When the plan that Setup chose does not keep the FoVs apart, flies the separated fallback
-  // planner instead (Act and PlannedPath are then its own), if its plan does.
+  // planner instead (Act and PlannedPath are then its own), if its plan does; from
+  // kKeepApartSensors sensors on (separation_keeper.hpp), below which it flies as before.
   void FallBackIfOverlapping(const sim::Scenario& scenario,
                              std::span<const Eigen::VectorXd> initial_states,
                              const ControlPlan& flown, int hold, bool flown_is_plan);

@@ -65,7 +65,8 @@ bool Accepted(VimResult& result, const ProblemValue& value, double rho,
   if (settings.progress) {
     settings.progress({result.iterations, value.coverage, value.max_violation, rho});
   }
-  return value.coverage > kSeparatedCoverageBound && value.max_violation > settings.max_violation;
+  return settings.end_stacked_rounds && value.coverage > kSeparatedCoverageBound &&
+         value.max_violation > settings.max_violation;
 }
 
 // One round at fixed multipliers: the relaxed eq. 23 iteration.

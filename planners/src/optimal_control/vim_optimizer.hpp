@@ -72,6 +72,10 @@ struct VimSettings {
   // Each evaluation split over this many threads (ControlProblem::SplitEvaluations): the same
   // plan bit for bit on any number.
   int threads = 1;
+  // A round ends at an iterate that breaks the separation with J past kSeparatedCoverageBound
+  // (RunVimOnce). The vim planner sets it from kKeepApartSensors sensors on only, so that
+  // smaller networks plan as before issue 21.
+  bool end_stacked_rounds = true;
   // Called after every accepted iteration (may be empty).
   std::function<void(const VimProgress&)> progress;
 };

@@ -6,6 +6,7 @@
 
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/vim_optimizer.hpp"
+#include "sites/separation_keeper.hpp"
 
 namespace trackcover::planners {
 namespace {
@@ -228,6 +229,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(context.scenario(), values);
     VimSettings settings = ReadVimSettings(values);
+    settings.end_stacked_rounds = context.scenario().NumSensors() >= kKeepApartSensors;
     if (context.WantsProgress()) {
       settings.progress = [&context](const VimProgress& p) {
         context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});

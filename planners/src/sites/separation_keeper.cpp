@@ -149,7 +149,8 @@ void SeparationKeeper::Filter(std::span<const Eigen::VectorXd> states,
       }
       return true;
     };
-    Eigen::Vector2d chosen = wanted;
+    // A control that keeps clear is left exactly as the tracker gave it (the world clamps it).
+    Eigen::Vector2d chosen = controls[i];
     if (!parts(lands(wanted))) {
       candidates.assign(1, wanted);  // it may still hold every distance
       const double size = wanted.cwiseAbs().maxCoeff();
@@ -189,7 +190,7 @@ void SeparationKeeper::Filter(std::span<const Eigen::VectorXd> states,
       if (!parted) chosen = candidates[first_holding >= 0 ? first_holding : best];
     }
     controls[i] = chosen;
-    at[i] = lands(chosen);
+    at[i] = lands(Clamped(chosen));
   }
 }
 

@@ -17,6 +17,13 @@
 
 namespace trackcover::planners {
 
+// From this many sensors on, greedy's transits keep their FoVs apart by default (transit=auto),
+// the optimal-control planners fly a separated greedy when neither their plan nor its start
+// keeps apart, and vim ends a round whose sensors stack past J = 1. Below it they fly as they
+// did before (issue 21): at the paper's n = 20 greedy's straight drives do cross, and the
+// Monte-Carlo job there is kept unchanged byte for byte.
+inline constexpr int kKeepApartSensors = 100;
+
 class SeparationKeeper {
  public:
   // Per vehicle: its dynamics over one step and FoV radius; `priority` lists every vehicle once,

@@ -17,10 +17,12 @@ using namespace trackcover;
 
 namespace {
 
-// One evaluation per iteration at seed 1's starts, every sensor heading for the belief's start
-// at full speed: a plan with coverage and contacts. Counters: `per` the time over `per_units`.
+// One evaluation per iteration at seed 1's starts. converge: every sensor heads for the
+// belief's start at full speed (a plan with coverage and contacts, whose sensors all end up
+// near one another); otherwise u = 0 (the sensors hold their uniform starts, each with as many
+// near partners as the density gives). Counters: `per` the CPU time over `per_units`.
 void TimeEvaluations(benchmark::State& state, const sim::Scenario& scenario, int steps,
-                     double per_units) {
+                     double per_units, bool converge) {
   const planners::PlanningContext context(scenario);
   std::vector<Eigen::VectorXd> starts;
   for (const Eigen::Vector2d& p : sim::InitialPositions(scenario, 1)) starts.push_back(p);
@@ -30,7 +32,7 @@ void TimeEvaluations(benchmark::State& state, const sim::Scenario& scenario, int
   for (int i = 0; i < scenario.NumSensors(); ++i) {
     const Eigen::Vector2d towards =
         (scenario.targets[0].model.initial_mean - starts[i]).normalized();
-    for (auto& row : u) row[i] = towards;
+    for (auto& row : u) row[i] = converge ? towards : Eigen::Vector2d::Zero();
   }
   planners::SeparationMultipliers multipliers;
   multipliers.rho = 1e-3;
@@ -49,14 +51,15 @@ void BM_PhiAndGradient(benchmark::State& state) {
   TimeEvaluations(
       state,
       sim::LoadScenarioFile(std::string(TRACKCOVER_SOURCE_DIR) + "/scenarios/paper_fig5.yaml"),
-      steps, steps);
+      steps, steps, true);
 }
 
-// Seconds per sensor-interval (n K, K = 100): flat in n for an O(n K) iteration.
+// Seconds per sensor-interval (n K, K = 100) with the sensors spread as they start: flat in n
+// for an O(n K) iteration.
 void BM_PhiAndGradientSensors(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   constexpr int kSteps = 100;
-  TimeEvaluations(state, bench::PaperScenario(n), kSteps, static_cast<double>(n) * kSteps);
+  TimeEvaluations(state, bench::PaperScenario(n), kSteps, static_cast<double>(n) * kSteps, false);
 }
 
 }  // namespace

@@ -327,56 +327,6 @@ sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
   return fine;
 }
 
-void ControlProblem::BuildCells(Sweep& sweep, double side) const {
-  const auto [x_low, x_high] = std::minmax_element(sweep.x.begin(), sweep.x.end());
-  const auto [y_low, y_high] = std::minmax_element(sweep.y.begin(), sweep.y.end());
-  // Cells wider than the reach still hold every partner in the 3 x 3 around a sensor: widen
-  // them if sensors spread so far that cells would outnumber sensors many times over.
-  const double extent_x = *x_high - *x_low, extent_y = *y_high - *y_low;
-  side = std::max(side, std::sqrt(extent_x * extent_y / (16.0 * n_)));
-  sweep.cell_side = side;
-  sweep.x0 = *x_low;
-  sweep.y0 = *y_low;
-  sweep.nx = static_cast<int>(extent_x / side) + 1;
-  sweep.ny = static_cast<int>(extent_y / side) + 1;
-  sweep.cell_first.assign(static_cast<std::size_t>(sweep.nx) * sweep.ny + 1, 0);
-  sweep.cell_of.resize(n_);
-  for (int a = 0; a < n_; ++a) {
-    const int cx = std::min(sweep.nx - 1, static_cast<int>((sweep.x[a] - sweep.x0) / side));
-    const int cy = std::min(sweep.ny - 1, static_cast<int>((sweep.y[a] - sweep.y0) / side));
-    sweep.cell_of[a] = cy * sweep.nx + cx;
-    ++sweep.cell_first[sweep.cell_of[a] + 1];
-  }
-  for (std::size_t c = 1; c < sweep.cell_first.size(); ++c) {
-    sweep.cell_first[c] += sweep.cell_first[c - 1];
-  }
-  // Members in sweep order within each cell: the positions are filled in that order.
-  sweep.cell_members.resize(n_);
-  sweep.cell_fill.assign(sweep.cell_first.begin(), sweep.cell_first.end() - 1);
-  for (int a = 0; a < n_; ++a) sweep.cell_members[sweep.cell_fill[sweep.cell_of[a]]++] = a;
-}
-
-int ControlProblem::CellPartners(Sweep& sweep, int a, double reach2) const {
-  const int cx = sweep.cell_of[a] % sweep.nx;
-  const int cy = sweep.cell_of[a] / sweep.nx;
-  const double xa = sweep.x[a];
-  const double ya = sweep.y[a];
-  int count = 0;
-  for (int y = std::max(0, cy - 1); y <= std::min(sweep.ny - 1, cy + 1); ++y) {
-    const int first = sweep.cell_first[y * sweep.nx + std::max(0, cx - 1)];
-    const int last = sweep.cell_first[y * sweep.nx + std::min(sweep.nx - 1, cx + 1) + 1];
-    for (int k = first; k < last; ++k) {
-      const int b = sweep.cell_members[k];
-      if (b <= a) continue;
-      const double dx = sweep.x[b] - xa;
-      const double dy = sweep.y[b] - ya;
-      if (dx * dx + dy * dy < reach2) sweep.close[count++] = b;
-    }
-  }
-  std::sort(sweep.close.begin(), sweep.close.begin() + count);  // sweep order, as the window
-  return count;
-}
-
 template <typename F>
 void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
                                   F&& f) const {
@@ -411,31 +361,21 @@ void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slac
   const double reach2 = reach_max * reach_max;
   std::vector<int>& close = sweep.close;
   close.resize(n_);
-  // A sensor's x window holds a share of all sensors, so scanning it costs O(n) per sensor in
-  // a region of fixed size; past kCellSearchSensors, square cells as wide as the reach find the
-  // same partners (the 3 x 3 cells around a sensor) at O(1) each. Both list a sensor's
-  // partners in sweep order, so the pairs, and every sum over them, come out the same.
-  const bool cells = n_ >= kCellSearchSensors;
-  if (cells) BuildCells(sweep, reach_max);
   int end = 0;
   for (int a = 0; a < n_; ++a) {
     const double xa = sweep.x[a];
     const double ya = sweep.y[a];
+    // The window's end only moves right as a does (x is sorted).
+    end = std::max(end, a + 1);
+    while (end < n_ && sweep.x[end] - xa <= reach_max) ++end;
+    // Within the x window, the few within reach are gathered without a branch per pair: in a
+    // crowd most of the window fails on y, at random, which a branch would mispredict.
     int count = 0;
-    if (cells) {
-      count = CellPartners(sweep, a, reach2);
-    } else {
-      // The window's end only moves right as a does (x is sorted).
-      end = std::max(end, a + 1);
-      while (end < n_ && sweep.x[end] - xa <= reach_max) ++end;
-      // Within the x window, the few within reach are gathered without a branch per pair: in
-      // a crowd most of the window fails on y, at random, which a branch would mispredict.
-      for (int b = a + 1; b < end; ++b) {
-        const double dx = sweep.x[b] - xa;
-        const double dy = sweep.y[b] - ya;
-        close[count] = b;
-        count += dx * dx + dy * dy < reach2 ? 1 : 0;
-      }
+    for (int b = a + 1; b < end; ++b) {
+      const double dx = sweep.x[b] - xa;
+      const double dy = sweep.y[b] - ya;
+      close[count] = b;
+      count += dx * dx + dy * dy < reach2 ? 1 : 0;
     }
     for (int c = 0; c < count; ++c) {
       const int b = close[c];

@@ -153,19 +153,7 @@ class ControlProblem {
     std::vector<int> order;
     std::vector<double> x, y;
     std::vector<int> close;  // one sensor's partners within reach, in sweep order
-    // Square cells over the row (BuildCells), by position in sweep order: cell c holds
-    // cell_members[cell_first[c] .. cell_first[c + 1]).
-    double cell_side = 0.0, x0 = 0.0, y0 = 0.0;
-    int nx = 0, ny = 0;
-    std::vector<int> cell_of, cell_first, cell_fill, cell_members;
   };
-  // From this many sensors on, ForNearPairs finds partners by cells instead of the x window
-  // (measured: docs/benchmarks.md, "One VIM evaluation").
-  static constexpr int kCellSearchSensors = 400;
-  void BuildCells(Sweep& sweep, double side) const;
-  // The partners within reach of the sensor at sweep position a that come after it, into
-  // sweep.close in sweep order; returns how many.
-  int CellPartners(Sweep& sweep, int a, double reach2) const;
   // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
   // touching at separation-time row m: d2 the sensors' squared distance, required what
   // Required(m, i, l) returns. `sweep` carries the x order from one row to the next.

@@ -52,7 +52,7 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
 void BM_Vim(benchmark::State& state) {
   RunPlanner(state, "vim");
 }
-// The restart beside the first run (VimSettings::threads): the same plans as BM_Vim.
+// Every evaluation split over two threads (VimSettings::threads): the same plans as BM_Vim.
 void BM_VimTwoThreads(benchmark::State& state) {
   RunPlanner(state, "vim", 2);
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,31 @@ inline sim::Scenario StillTargetScenario(const Eigen::Vector2d& mean, double var
   still.speed = sim::ScalarDistribution::Uniform(0.0, max_speed);
   s.targets[0].model.intervals = {still};
   return s;
+}
+
+// A plan of `steps` rows of n controls, each component uniform in [-bound, bound], drawn row by
+// row, x before y.
+inline std::vector<std::vector<Eigen::Vector2d>> RandomPlan(int steps, int n, double bound,
+                                                            std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uniform(-bound, bound);
+  std::vector<std::vector<Eigen::Vector2d>> u(steps, std::vector<Eigen::Vector2d>(n));
+  for (auto& row : u) {
+    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
+  }
+  return u;
+}
+
+// Appends a sensor of FoV radius `radius`, a single integrator of top speed `speed`, at each of
+// `positions`.
+inline void AddSensors(sim::Scenario& scenario, const std::vector<Eigen::Vector2d>& positions,
+                       double radius, double speed) {
+  for (const Eigen::Vector2d& p : positions) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = radius;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(speed);
+    sensor.initial_position = p;
+    scenario.sensors.push_back(sensor);
+  }
 }
 
 // A registered planner with its parameters validated as a scenario's would be.

@@ -64,11 +64,7 @@ TEST_CASE("the costate gradient matches finite differences with separation insid
       const planners::ControlProblem problem = coarsening > 1 ? fine.Coarsened(coarsening) : fine;
       const int steps = problem.NumSteps();
       std::mt19937_64 rng(7);
-      std::uniform_real_distribution<double> uniform(-0.8, 0.8);
-      planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(3));
-      for (auto& row : u) {
-        for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
-      }
+      const planners::ControlPlan u = planners::testing::RandomPlan(steps, 3, 0.8, rng);
       planners::SeparationMultipliers multipliers;
       multipliers.rho = 0.3;
       multipliers.margin = 0.2;
@@ -110,11 +106,7 @@ TEST_CASE("a coarsened problem is the fine one with each control held", "[contro
   REQUIRE(coarse.NumSteps() == 4);
   REQUIRE(coarse.SeparationSubsteps() == factor);
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  planners::ControlPlan coarse_plan(4, std::vector<Eigen::Vector2d>(3));
-  for (auto& row : coarse_plan) {
-    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
-  }
+  const planners::ControlPlan coarse_plan = planners::testing::RandomPlan(4, 3, 1.0, rng);
   planners::ControlPlan held;
   for (int k = 0; k < 12; ++k) held.push_back(coarse_plan[k / factor]);
   // The same trajectory at the same separation times.
@@ -263,11 +255,7 @@ TEST_CASE("an evaluation split over threads gives the same bits as one thread", 
   const int steps = scenario.NumSteps() / 4;
   const planners::ControlProblem one(context, scenario, InitialStates(scenario), steps, 0, steps,
                                      1e-3, 4);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(12));
-  for (auto& row : u) {
-    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
-  }
+  const planners::ControlPlan u = planners::testing::RandomPlan(steps, 12, 1.0, rng);
   planners::SeparationMultipliers multipliers;
   multipliers.rho = 0.3;
   multipliers.margin = 0.2;
@@ -299,15 +287,11 @@ TEST_CASE("sensors that start too close in a cluster part at a shared rate", "[c
   // The pair parts at half the rate its vehicles surely reach, each chain pair at half that
   // again (1 / (3 - 1)): the middle sensor cannot flee both neighbours at once.
   sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 1.0, 0.01, 2.0);
-  for (const Eigen::Vector2d& p :
-       {Eigen::Vector2d(20, 20), Eigen::Vector2d(24, 20), Eigen::Vector2d(28, 20),
-        Eigen::Vector2d(150, 150), Eigen::Vector2d(154, 150)}) {
-    sim::SensorSpec sensor;
-    sensor.fov_radius = 5.0;
-    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(4.0);
-    sensor.initial_position = p;
-    scenario.sensors.push_back(sensor);
-  }
+  planners::testing::AddSensors(
+      scenario,
+      {Eigen::Vector2d(20, 20), Eigen::Vector2d(24, 20), Eigen::Vector2d(28, 20),
+       Eigen::Vector2d(150, 150), Eigen::Vector2d(154, 150)},
+      5.0, 4.0);
   const planners::PlanningContext context(scenario);
   const int steps = scenario.NumSteps();
   const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,

@@ -65,11 +65,7 @@ TEST_CASE("the paper's nested integrals by Euler sums give the adjoint recursion
   const planners::ControlProblem problem(context, scenario, InitialStates(scenario), 3, 0, 3, 1e-4,
                                          4);
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  planners::ControlPlan u(3, std::vector<Eigen::Vector2d>(3));
-  for (auto& row : u) {
-    for (Eigen::Vector2d& v : row) v = {uniform(rng), uniform(rng)};
-  }
+  const planners::ControlPlan u = planners::testing::RandomPlan(3, 3, 1.0, rng);
   planners::SeparationMultipliers multipliers;
   multipliers.rho = 0.3;
   multipliers.margin = 0.2;

@@ -151,14 +151,10 @@ TEST_CASE("sensors stacked past J = 1 raise the weight, or end a run that can re
   // restart to go to ends with it; one without raises the weight until the sensors part, and
   // ends at J <= 1.
   sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 1.0, 0.05, 2.0);
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(108, 100), Eigen::Vector2d(92, 100),
-                                   Eigen::Vector2d(100, 108), Eigen::Vector2d(100, 92)}) {
-    sim::SensorSpec sensor;
-    sensor.fov_radius = 5.0;
-    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(8.0);
-    sensor.initial_position = p;
-    scenario.sensors.push_back(sensor);
-  }
+  planners::testing::AddSensors(scenario,
+                                {Eigen::Vector2d(108, 100), Eigen::Vector2d(92, 100),
+                                 Eigen::Vector2d(100, 108), Eigen::Vector2d(100, 92)},
+                                5.0, 8.0);
   const int steps = scenario.NumSteps();
   const planners::PlanningContext context(scenario);
   const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,

@@ -39,7 +39,9 @@ std::uint64_t Fingerprint(const planners::FlownPlan& flown) {
 }  // namespace
 
 // loop = open (the default) flies exactly what it flew before the closed loop existed: the
-// golden values were recorded on the commit before it (dc00ef9).
+// golden values were recorded on the commit before it (dc00ef9). Four sensors are below
+// kKeepApartSensors, so issue 21's rules leave them alone too: greedy's default transit is
+// its direct one there.
 TEST_CASE("open-loop planners fly the plans they flew before the closed loop", "[closed_loop]") {
   sim::Scenario scenario = testing::SmallScenario(4);
   scenario.seed = 3;

@@ -11,6 +11,7 @@ add_library(trackcover_planners
   src/closed_loop/predictive.cpp
   src/sites/assignment.cpp
   src/sites/site_tracking.cpp
+  src/sites/separation_keeper.cpp
   src/sites/site_planner.cpp
   src/sites/grid_planner.cpp
   src/sites/random_planner.cpp
@@ -19,6 +20,7 @@ add_library(trackcover_planners
   src/greedy/greedy_placement.cpp
   src/greedy/greedy_planner.cpp
   src/optimal_control/control_problem.cpp
+  src/optimal_control/work_split.cpp
   src/optimal_control/plan_tracker.cpp
   src/optimal_control/optimal_control_planner.cpp
   src/optimal_control/belief_replan.cpp

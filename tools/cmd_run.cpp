@@ -48,7 +48,9 @@ void RunCommand(const RunOptions& options) {
   CheckOutputDirectory(out, options.force, "--out", sim::MissionOutputFiles());
   // Bad render options, and a video or frames where another output goes, exit 2 before it too.
   CheckVideoRequest(options.video, scenario, out, sim::MissionOutputFiles());
-  const planners::PlanningContext context(scenario);
+  // The plan is made in the mission's first step (the planner's Setup): its line comes first.
+  PlanProgressLine plan_progress("plan " + scenario.name + " / " + scenario.planner.name);
+  const planners::PlanningContext context(scenario, 1, plan_progress.Sink());
   std::unique_ptr<sim::Planner> planner = registry.Create(context);
 
   sim::MissionOptions mission_options;
@@ -57,7 +59,10 @@ void RunCommand(const RunOptions& options) {
   // kMaxBeliefSnapshotBytes allows.
   if (options.video.Wanted()) mission_options.belief_stride = BeliefStride(scenario, options);
   ProgressBar progress("run " + scenario.name + " / " + scenario.planner.name);
-  mission_options.on_step = [&progress](int done, int total) { progress.Update(done, total); };
+  mission_options.on_step = [&](int done, int total) {
+    plan_progress.Finish();
+    progress.Update(done, total);
+  };
   const sim::MissionRecord record =
       sim::RunMission(scenario, *planner, scenario.seed, mission_options);
   sim::MadeFolders made =

@@ -34,7 +34,9 @@ std::uint64_t Fingerprint(const planners::FlownPlan& flown) {
 }  // namespace
 
 // loop = open (the default) flies exactly what it flew before the closed loop existed: the
-// golden values were recorded on the commit before it (dc00ef9).
+// golden values were recorded on the commit before it (dc00ef9). Four sensors are below
+// kKeepApartSensors, so issue 21's rules leave them alone too: greedy's default transit is
+// its direct one there.
 TEST_CASE("open-loop planners fly the plans they flew before the closed loop", "[closed_loop]") {
   sim::Scenario scenario = testing::SmallScenario(4);
   scenario.seed = 3;
@@ -48,6 +50,7 @@ TEST_CASE("open-loop planners fly the plans they flew before the closed loop", "
       {"vim", {}, 12903260656668641501ULL},
       {"vim", {Param("replan_period", "2")}, 18357825641311690605ULL},
       {"greedy", {}, 4104477997955200099ULL},
+      {"greedy", {Param("transit", "direct")}, 4104477997955200099ULL},
       {"potential", {}, 1368556801185064937ULL},
   };
   for (const Case& c : cases) {

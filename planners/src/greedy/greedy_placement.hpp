@@ -10,6 +10,7 @@
 // time-integrated P_d column whatever the others are; the separation constraint is what makes
 // that sum a probability (disjoint disks, READING-NOTES item 4), and it is enforced.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -64,8 +65,10 @@ class GreedyPrecomputation {
   // Sites for `scenario`'s sensors from `starts`: the scenario may differ from the one given
   // to the constructor only in its seed and in which of the precomputed sensor kinds (FoV
   // radius, dynamics) it holds, and how many.
-  GreedyPlacement Place(const sim::Scenario& scenario,
-                        const std::vector<Eigen::Vector2d>& starts) const;
+  // on_site (when given) hears of every placement: sites placed so far and their J.
+  GreedyPlacement Place(
+      const sim::Scenario& scenario, const std::vector<Eigen::Vector2d>& starts,
+      const std::function<void(int placed, double objective)>& on_site = {}) const;
 
  private:
   struct Column {
@@ -93,10 +96,12 @@ class GreedyPrecomputation {
   GreedyOptions options_;
   sim::Region region_;
   double time_step_ = 0.1;
-  int steps_ = 0;           // coverage times: K in open loop
-  int steps_per_time_ = 1;  // world steps each coverage time stands for
-  int stride_ = 1;          // coverage times per column block
-  std::vector<Eigen::Vector2d> candidates_;
+  int steps_ = 0;                             // coverage times: K in open loop
+  int steps_per_time_ = 1;                    // world steps each coverage time stands for
+  int stride_ = 1;                            // coverage times per column block
+  std::vector<Eigen::Vector2d> candidates_;   // row-major: y outer, x inner
+  int candidate_columns_ = 0;                 // candidates per row
+  double candidate_spacing_ = 0.0;            // m between neighbouring candidates
   std::vector<double> radii_;                 // distinct FoV radii
   std::vector<std::vector<Column>> columns_;  // [radius][candidate]
   // columns_[radius][candidate].tail.front(), contiguous, and the candidates by it, largest

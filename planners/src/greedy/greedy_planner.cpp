@@ -10,9 +10,9 @@
 
 namespace trackcover::planners {
 
-GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options,
+GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options, Transit transit,
                              LoopSettings loop)
-    : context_(context), options_(options), loop_(loop) {
+    : context_(context), options_(options), transit_(transit), loop_(loop) {
   // The per-scenario tables are shared precomputation: built when the planner is made, so a
   // Setup's time is its own placement only. The key names every option the tables depend on,
   // exactly (threads only sets how they are built).
@@ -30,7 +30,13 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
                           std::span<const Eigen::VectorXd> initial_states) {
   scenario_ = scenario;
   report_ = {};
-  Deploy(*precomputation_, 0, initial_states);
+  std::function<void(int, double)> on_site;
+  if (context_.WantsProgress()) {
+    on_site = [this](int placed, double objective) {
+      context_.ReportProgress({"placing sites", placed, objective, 0.0});
+    };
+  }
+  Deploy(*precomputation_, 0, initial_states, on_site);
   report_.iterations = scenario.NumSensors();  // one placement per site
   report_.objective_history = placement_.objective;
   if (!loop_.closed) return;
@@ -39,44 +45,69 @@ void GreedyPlanner::Setup(const sim::Scenario& scenario,
 }
 
 void GreedyPlanner::Deploy(const GreedyPrecomputation& precomputation, int step,
-                           std::span<const Eigen::VectorXd> states) {
+                           std::span<const Eigen::VectorXd> states,
+                           const std::function<void(int, double)>& on_site) {
   const sim::Scenario& scenario = scenario_;
   const int n = static_cast<int>(states.size());
   std::vector<Eigen::Vector2d> starts;
   for (const Eigen::VectorXd& s : states) starts.push_back(s.head<2>());
-  placement_ = precomputation.Place(scenario, starts);
+  placement_ = precomputation.Place(scenario, starts, on_site);
 
   // kArrival keeps the vehicle each site was chosen for (its value assumed that vehicle's
   // arrival); kHorizon sites belong to nobody and go by minimum total travel, as grid/random.
   assigned_sites_.assign(n, Eigen::Vector2d::Zero());
+  std::vector<int> vehicle_of_site(n, -1);
   if (options_.value == GreedyValue::kArrival) {
     for (int j = 0; j < n; ++j) assigned_sites_[placement_.vehicles[j]] = placement_.sites[j];
   } else {
     const std::vector<int> site_of_vehicle = AssignSites(starts, placement_.sites);
-    for (int i = 0; i < n; ++i) assigned_sites_[i] = placement_.sites[site_of_vehicle[i]];
+    for (int i = 0; i < n; ++i) {
+      assigned_sites_[i] = placement_.sites[site_of_vehicle[i]];
+      vehicle_of_site[site_of_vehicle[i]] = i;
+    }
   }
 
   trackers_.clear();
-  planned_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const sim::DiscreteDynamics dynamics =
-        sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step);
-    SiteTracker tracker(dynamics, options_.control_weight);
-    tracker.SetSite(assigned_sites_[i]);
-    // The path flown so far stays; the rest is the contact-free rollout to the new site.
-    planned_[i].resize(step);
-    Eigen::VectorXd s = states[i];
-    planned_[i].push_back(s.head<2>());
-    for (int k = step; k < scenario.NumSteps(); ++k) {
-      s = dynamics.ad * s + dynamics.bd * tracker.Control(s);
-      planned_[i].push_back(s.head<2>());
-    }
-    trackers_.push_back(std::move(tracker));
-  }
-
+  std::vector<sim::DiscreteDynamics> dynamics;
   std::vector<double> radii;
-  for (const sim::SensorSpec& sensor : scenario.sensors) radii.push_back(sensor.fov_radius);
+  for (int i = 0; i < n; ++i) {
+    dynamics.push_back(sim::Discretize(scenario.sensors[i].dynamics, scenario.time_step));
+    radii.push_back(scenario.sensors[i].fov_radius);
+    trackers_.emplace_back(dynamics.back(), options_.control_weight);
+    trackers_.back().SetSite(assigned_sites_[i]);
+  }
+  keeper_.reset();
+  if (transit_ == Transit::kSeparated || (transit_ == Transit::kAuto && n >= kKeepApartSensors)) {
+    // The most valuable site's vehicle moves first; the others keep clear of it.
+    std::vector<int> priority(n);
+    for (int j = 0; j < n; ++j) {
+      priority[j] = placement_.vehicles[j] >= 0 ? placement_.vehicles[j] : vehicle_of_site[j];
+    }
+    keeper_.emplace(dynamics, radii, std::move(priority));
+  }
+  // The path flown so far stays; the rest is the contact-free rollout of the same feedback that
+  // Act applies.
+  planned_.resize(n);
+  std::vector<Eigen::VectorXd> rolled(states.begin(), states.end());
+  std::vector<Eigen::Vector2d> controls(n);
+  for (int i = 0; i < n; ++i) {
+    planned_[i].resize(step);
+    planned_[i].push_back(rolled[i].head<2>());
+  }
+  for (int k = step; k < scenario.NumSteps(); ++k) {
+    Controls(rolled, controls);
+    for (int i = 0; i < n; ++i) {
+      rolled[i] = dynamics[i].ad * rolled[i] + dynamics[i].bd * controls[i];
+      planned_[i].push_back(rolled[i].head<2>());
+    }
+  }
   report_.max_constraint_violation = MaxSeparationViolation(assigned_sites_, radii);
+}
+
+void GreedyPlanner::Controls(std::span<const Eigen::VectorXd> states,
+                             std::span<Eigen::Vector2d> controls) const {
+  for (std::size_t i = 0; i < trackers_.size(); ++i) controls[i] = trackers_[i].Control(states[i]);
+  if (keeper_) keeper_->Filter(states, controls);
 }
 
 namespace {
@@ -103,16 +134,24 @@ void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
 
 void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {
   if (loop_.closed && schedule_.Due(observation)) ReplanOnBelief(observation);
-  for (std::size_t i = 0; i < trackers_.size(); ++i) {
-    controls[i] = trackers_[i].Control(observation.vehicle_states[i]);
-  }
+  Controls(observation.vehicle_states, controls);
 }
 
 std::vector<Eigen::Vector2d> GreedyPlanner::PlannedPath(int vehicle) const {
   return planned_.at(vehicle);
 }
 
-PlannerEntry GreedyPlannerEntry() {
+namespace {
+
+GreedyPlanner::Transit TransitOf(const std::string& choice) {
+  if (choice == "separated") return GreedyPlanner::Transit::kSeparated;
+  if (choice == "direct") return GreedyPlanner::Transit::kDirect;
+  return GreedyPlanner::Transit::kAuto;
+}
+
+}  // namespace
+
+PlannerEntry GreedyPlannerEntry(const std::string& default_transit) {
   PlannerEntry entry;
   entry.name = "greedy";
   entry.summary =
@@ -150,7 +189,17 @@ PlannerEntry GreedyPlannerEntry() {
        1e-3,
        100.0,
        {},
-       "m, final step of the local compass search around the best candidate"}};
+       "m, final step of the local compass search around the best candidate"},
+      {"transit",
+       ParamType::kChoice,
+       default_transit,
+       std::nullopt,
+       std::nullopt,
+       {"auto", "separated", "direct"},
+       "separated: on the way to their sites the vehicles keep their FoVs apart, the first "
+       "placed moving first and the others giving way; direct: each drives straight to its "
+       "site, through the others; auto: separated from " +
+           std::to_string(kKeepApartSensors) + " sensors on, else direct (as before issue 21)"}};
   entry.needs = [](const sim::Scenario& scenario, const ParamValues&) {
     return PrecomputationNeeds{{scenario.NumSteps()}, {}};  // the world's marginals
   };
@@ -163,7 +212,8 @@ PlannerEntry GreedyPlannerEntry() {
     options.refine_tolerance = values.Double("refine_tolerance");
     options.control_weight = values.Double("control_weight");
     options.threads = context.threads() > 0 ? context.threads() : 1;
-    return std::make_unique<GreedyPlanner>(context, options, ReadLoopSettings(values));
+    return std::make_unique<GreedyPlanner>(context, options, TransitOf(values.Choice("transit")),
+                                           ReadLoopSettings(values));
   };
   DeclareClosedLoop(entry);
   return entry;

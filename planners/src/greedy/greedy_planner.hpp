@@ -5,7 +5,9 @@
 // placed again, from where the vehicles are, on the belief's predictive over the remaining
 // horizon at every re-plan (closed_loop/, docs/closed-loop.md).
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include "closed_loop/loop_params.hpp"
 #include "closed_loop/replan_schedule.hpp"
 #include "greedy/greedy_placement.hpp"
+#include "sites/separation_keeper.hpp"
 #include "sites/site_tracking.hpp"
 #include "trackcover/planners/planner_entry.hpp"
 #include "trackcover/sim/planner.hpp"
@@ -24,7 +27,12 @@ class GreedyPlanner : public sim::Planner {
   // The candidates' coverage is precomputed once per context (which outlives the planner) and
   // shared by every greedy planner of it, e.g. other initial conditions and vim's initial guess;
   // each Setup only places.
-  GreedyPlanner(const PlanningContext& context, GreedyOptions options, LoopSettings loop = {});
+  // kSeparated: the vehicles keep their FoVs apart on the way (SeparationKeeper), the first
+  // placed moving first; kDirect: each drives straight to its site; kAuto: kSeparated from
+  // kKeepApartSensors sensors on, else kDirect.
+  enum class Transit { kAuto, kSeparated, kDirect };
+  GreedyPlanner(const PlanningContext& context, GreedyOptions options,
+                Transit transit = Transit::kAuto, LoopSettings loop = {});
   std::string Name() const override { return "greedy"; }
   void Setup(const sim::Scenario& scenario,
              std::span<const Eigen::VectorXd> initial_states) override;
@@ -40,15 +48,18 @@ class GreedyPlanner : public sim::Planner {
   const std::vector<Eigen::Vector2d>& AssignedSites() const { return assigned_sites_; }
 
  private:
+  // The trackers' controls from `states`, kept apart by the keeper when there is one.
+  void Controls(std::span<const Eigen::VectorXd> states, std::span<Eigen::Vector2d> controls) const;
   // Places the sites from `states` at world step `step` with `precomputation`, assigns them and
-  // rolls the planned paths out from there.
+  // rolls the planned paths out from there; on_site (when given) hears of every placement.
   void Deploy(const GreedyPrecomputation& precomputation, int step,
-              std::span<const Eigen::VectorXd> states);
+              std::span<const Eigen::VectorXd> states,
+              const std::function<void(int, double)>& on_site = {});
   // A closed-loop re-plan: the sites placed again on the belief's predictive.
   void ReplanOnBelief(const sim::Observation& observation);
-
   const PlanningContext& context_;
   GreedyOptions options_;
+  Transit transit_;
   LoopSettings loop_;
   ReplanSchedule schedule_;
   sim::Scenario scenario_;             // Setup's
@@ -56,11 +67,15 @@ class GreedyPlanner : public sim::Planner {
   std::shared_ptr<const GreedyPrecomputation> precomputation_;
   GreedyPlacement placement_;
   std::vector<SiteTracker> trackers_;
+  std::optional<SeparationKeeper> keeper_;
   std::vector<Eigen::Vector2d> assigned_sites_;        // per vehicle
   std::vector<std::vector<Eigen::Vector2d>> planned_;  // contact-free rollout, per vehicle
   sim::PlanReport report_;
 };
 
-PlannerEntry GreedyPlannerEntry();
+// `default_transit`: the transit parameter's default, "auto", "separated" (the optimal-control
+// planners' fallback) or "direct" (their start: straight drives arrive soonest, and the
+// optimiser does the separating).
+PlannerEntry GreedyPlannerEntry(const std::string& default_transit = "auto");
 
 }  // namespace trackcover::planners

@@ -37,7 +37,8 @@ void CheckDirectSize(const sim::Scenario& scenario, int steps, bool slsqp) {
 
 }  // namespace
 
-PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
+PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners,
+                                std::optional<PlannerEntry> separated) {
   PlannerEntry entry;
   entry.name = "direct";
   entry.summary =
@@ -45,8 +46,8 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners) {
       "points into an NLP with exact first derivatives, solved by Ipopt (states and controls "
       "as variables) or by SQP (NLopt's SLSQP, the controls as variables)";
   entry.params = OptimalControlParams(init_planners);
-  const auto shared_init =
-      std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  const auto shared_init = std::make_shared<const BaselinePlanners>(
+      BaselinePlanners{std::move(init_planners), std::move(separated)});
   entry.params.push_back({"solver",
                           ParamType::kChoice,
                           "ipopt",

@@ -6,6 +6,7 @@
 
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/vim_optimizer.hpp"
+#include "sites/separation_keeper.hpp"
 
 namespace trackcover::planners {
 namespace {
@@ -76,15 +77,16 @@ BeliefReplan VimBeliefReplan(const ParamValues& values) {
   return replan;
 }
 
-PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
+PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
+                             std::optional<PlannerEntry> separated) {
   PlannerEntry entry;
   entry.name = "vim";
   entry.summary =
       "geometric-transversals optimal control (section IV): Euler-Lagrange conditions solved by "
       "a consistent variational iteration, separation by augmented Lagrangian";
   entry.params = OptimalControlParams(init_planners, /*closed_loop=*/true);
-  const auto shared_init =
-      std::make_shared<const std::vector<PlannerEntry>>(std::move(init_planners));
+  const auto shared_init = std::make_shared<const BaselinePlanners>(
+      BaselinePlanners{std::move(init_planners), std::move(separated)});
   entry.params.push_back({"method",
                           ParamType::kChoice,
                           "adjoint_lbfgs",
@@ -187,11 +189,10 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
        ParamType::kInt,
        "1",
        1.0,
-       2.0,
+       64.0,
        {},
-       "2: the restart runs on a second thread beside the first run instead of "
-       "after it (the same plan; leave 1 where plans already run in parallel, as "
-       "in montecarlo)"});
+       "each evaluation of the objective split over this many threads (the same plan bit for "
+       "bit; leave 1 where plans already run in parallel, as in montecarlo)"});
   entry.params.push_back(LoopParam());
   entry.params.push_back(ReplanSpacingParam());
   entry.params.push_back(
@@ -228,7 +229,13 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners) {
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(context.scenario(), values);
-    const VimSettings settings = ReadVimSettings(values);
+    VimSettings settings = ReadVimSettings(values);
+    settings.end_stacked_rounds = context.scenario().NumSensors() >= kKeepApartSensors;
+    if (context.WantsProgress()) {
+      settings.progress = [&context](const VimProgress& p) {
+        context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});
+      };
+    }
     return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
                                                    shared_init, VimBeliefReplan(values));
   };

@@ -1,5 +1,6 @@
 #pragma once
 // `vim`: the paper's geometric-transversals optimal-control planner (section IV).
+#include <optional>
 #include <vector>
 
 #include "optimal_control/belief_replan.hpp"
@@ -11,7 +12,10 @@ namespace trackcover::planners {
 // parameters): what its factory hands the planner, for benchmarks too.
 BeliefReplan VimBeliefReplan(const ParamValues& values);
 
-// `init_planners`: the planners whose flown controls may start it (its `init` choices).
-PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners);
+// `init_planners`: the planners whose flown controls may start it (its `init` choices);
+// `separated`: a planner that keeps the FoVs apart, flown when neither its plan nor its start
+// does.
+PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
+                             std::optional<PlannerEntry> separated = std::nullopt);
 
 }  // namespace trackcover::planners

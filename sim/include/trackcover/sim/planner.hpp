@@ -42,9 +42,9 @@ struct PlanReport {
   // Optimising planners (vim, direct): the solver's own account of why it stopped (direct:
   // Ipopt's ApplicationReturnStatus or NLopt's result, by name); empty where there is none.
   std::string solver_status;
-  // "start" when the flown plan is the initial guess, because the optimiser's own plan ended
-  // below it; empty when the optimiser's plan is flown. Then optimised_objective, not the
-  // flown J, is the method's.
+  // What it flies instead of its optimiser's own plan, and why (empty: that plan). "start" when
+  // it is the initial guess, because the optimiser's own plan ended below it; then
+  // optimised_objective, not the flown J, is the method's.
   std::string fallback;
   // J (at the world's steps, without contacts) of the optimiser's own plan, flown or not.
   std::optional<double> optimised_objective;

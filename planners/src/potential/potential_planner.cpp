@@ -114,9 +114,9 @@ void PotentialPlanner::ReplanOnBelief(const sim::Observation& observation) {
   const int k = observation.step;
   const int remaining = scenario_.NumSteps() - k;
   const int count = std::min(period_steps_, remaining);
-  predictive_ = ObservedPredictive(
-      observation, predictive_grid_,
-      StepTimes(scenario_, k + lookahead_steps_ - 1, 1, count), scenario_.seed);
+  predictive_ =
+      ObservedPredictive(observation, predictive_grid_,
+                         StepTimes(scenario_, k + lookahead_steps_ - 1, 1, count), scenario_.seed);
   predictive_pdf_ = SummarisePdf(*predictive_, scenario_.time_step);
   predictive_from_ = k;
 }

@@ -297,23 +297,6 @@ TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's m
   CHECK(within[1] >= within[0] + after / 4);
 }
 
-namespace {
-
-std::uint64_t Fingerprint(const sim::MissionRecord& record) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (const auto& row : record.vehicle_states) {
-    for (const Eigen::VectorXd& s : row) {
-      for (const double v : s) {
-        unsigned char bytes[sizeof(double)];
-        std::memcpy(bytes, &v, sizeof v);
-        for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-      }
-    }
-  }
-  return hash;
-}
-
-}  // namespace
 
 TEST_CASE("closed-loop missions are the same whatever the thread count",
           "[closed_loop][determinism]") {
@@ -327,7 +310,7 @@ TEST_CASE("closed-loop missions are the same whatever the thread count",
                                                    Param("replan_period", "1")};
     const auto fly = [&](const planners::PlanningContext& context, std::uint64_t seed) {
       auto planner = planners::testing::MakePlanner(context, name, params);
-      return Fingerprint(sim::RunMission(scenario, *planner, seed));
+      return testing::MissionFingerprint(sim::RunMission(scenario, *planner, seed));
     };
     // One thread, each mission after the other.
     const planners::PlanningContext one(scenario, 1);

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -134,24 +133,6 @@ TEST_CASE("site planners assign sites by minimum total travel", "[grid]") {
   CHECK(planner.AssignedSites()[1].x() == Approx(25.0));
 }
 
-namespace {
-// Every double in the record: a golden fingerprint of a mission.
-std::uint64_t Fingerprint(const sim::MissionRecord& record) {
-  testing::Fingerprinter hash;
-  for (const auto& step : record.vehicle_states) {
-    for (const auto& s : step) {
-      for (double v : s) hash.Mix(v);
-    }
-  }
-  for (const auto& step : record.target_positions) {
-    for (const auto& x : step) hash.Mix(x.x()), hash.Mix(x.y());
-  }
-  for (const auto& e : record.detections) hash.Mix(e.time), hash.Mix(e.sensor);
-  for (const auto& e : record.contacts) hash.Mix(e.time), hash.Mix(e.vehicle), hash.Mix(e.other);
-  return hash.Value();
-}
-}  // namespace
-
 TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint", "[determinism]") {
   sim::Scenario scenario = testing::PaperFig5Scenario();
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
@@ -165,12 +146,12 @@ TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint",
     options.num_targets = 4;
     const auto a = sim::RunMission(scenario, *first, 1234, options);
     const auto b = sim::RunMission(scenario, *second, 1234, options);
-    CHECK(Fingerprint(a) == Fingerprint(b));
+    CHECK(testing::MissionFingerprint(a) == testing::MissionFingerprint(b));
     const auto c = sim::RunMission(scenario, *second, 1235, options);
-    CHECK(Fingerprint(a) != Fingerprint(c));
-    UNSCOPED_INFO(name << " fingerprint " << Fingerprint(a));
+    CHECK(testing::MissionFingerprint(a) != testing::MissionFingerprint(c));
+    UNSCOPED_INFO(name << " fingerprint " << testing::MissionFingerprint(a));
     // Golden value recorded from this build; a change means the mission is no longer the same.
-    if (std::string(name) == "grid") CHECK(Fingerprint(a) == 10004999335562316522ULL);
+    if (std::string(name) == "grid") CHECK(testing::MissionFingerprint(a) == 10004999335562316522ULL);
   }
 }
 

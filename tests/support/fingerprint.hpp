@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "trackcover/sim/mission.hpp"
+
 namespace trackcover::testing {
 
 class Fingerprinter {
@@ -18,5 +20,21 @@ class Fingerprinter {
  private:
   std::uint64_t hash_ = 1469598103934665603ULL;
 };
+
+// Every double of a mission's record: vehicle states, target positions, detections, contacts.
+inline std::uint64_t MissionFingerprint(const sim::MissionRecord& record) {
+  Fingerprinter hash;
+  for (const auto& step : record.vehicle_states) {
+    for (const auto& s : step) {
+      for (double v : s) hash.Mix(v);
+    }
+  }
+  for (const auto& step : record.target_positions) {
+    for (const auto& x : step) hash.Mix(x.x()), hash.Mix(x.y());
+  }
+  for (const auto& e : record.detections) hash.Mix(e.time), hash.Mix(e.sensor);
+  for (const auto& e : record.contacts) hash.Mix(e.time), hash.Mix(e.vehicle), hash.Mix(e.other);
+  return hash.Value();
+}
 
 }  // namespace trackcover::testing

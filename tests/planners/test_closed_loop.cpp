@@ -297,7 +297,6 @@ TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's m
   CHECK(within[1] >= within[0] + after / 4);
 }
 
-
 TEST_CASE("closed-loop missions are the same whatever the thread count",
           "[closed_loop][determinism]") {
   sim::Scenario scenario = FanScenario();

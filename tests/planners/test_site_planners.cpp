@@ -151,7 +151,8 @@ TEST_CASE("a seeded paper_fig5 mission is reproducible to a golden fingerprint",
     CHECK(testing::MissionFingerprint(a) != testing::MissionFingerprint(c));
     UNSCOPED_INFO(name << " fingerprint " << testing::MissionFingerprint(a));
     // Golden value recorded from this build; a change means the mission is no longer the same.
-    if (std::string(name) == "grid") CHECK(testing::MissionFingerprint(a) == 10004999335562316522ULL);
+    if (std::string(name) == "grid")
+      CHECK(testing::MissionFingerprint(a) == 10004999335562316522ULL);
   }
 }
 

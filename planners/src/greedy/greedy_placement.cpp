@@ -90,7 +90,8 @@ GreedyPrecomputation GreedyPrecomputation::Revalued(const sim::FastCoverage& cov
 void GreedyPrecomputation::ValueColumns() {
   // Columns: one independent task per candidate, so any thread count gives the same numbers.
   const int blocks = (steps_ + stride_ - 1) / stride_;
-  columns_.assign(radii_.size(), std::vector<Column>(candidates_.size()));
+  auto values = std::make_shared<Values>();
+  values->columns.assign(radii_.size(), std::vector<Column>(candidates_.size()));
   // Where each block's marginal can give a disk of radius r any P_d: its box widened by r and
   // the disk's edge (stencil reach, as CoverageField's tables). Elsewhere P_d is exactly 0, so
   // skipping those candidates changes no value (most of them, on a re-plan's predictive).
@@ -124,7 +125,7 @@ void GreedyPrecomputation::ValueColumns() {
                       coverage_.Pd(begin + length / 2, candidates_[c], radii_[ri]);
           if (sample[b] > 0.0 && first == blocks) first = b;
         }
-        Column& column = columns_[ri][c];
+        Column& column = values->columns[ri][c];
         column.first_block = first;
         column.tail.assign(blocks - first + 1, 0.0);
         for (int b = blocks - 1; b >= first; --b) {
@@ -141,16 +142,15 @@ void GreedyPrecomputation::ValueColumns() {
     for (int w = 0; w < workers; ++w) pool.emplace_back(fill, w, workers);
     for (std::thread& t : pool) t.join();
   }
-  column_totals_.clear();
-  by_total_.clear();
-  for (const std::vector<Column>& columns : columns_) {
-    std::vector<double>& totals = column_totals_.emplace_back();
+  for (const std::vector<Column>& columns : values->columns) {
+    std::vector<double>& totals = values->totals.emplace_back();
     for (const Column& column : columns) totals.push_back(column.tail.front());
-    std::vector<int>& order = by_total_.emplace_back(totals.size());
+    std::vector<int>& order = values->by_total.emplace_back(totals.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return totals[a] > totals[b]; });
   }
+  values_ = std::move(values);
 }
 
 int GreedyPrecomputation::TimeIndex(int first_step) const {
@@ -178,7 +178,7 @@ GreedyPrecomputation::Kind GreedyPrecomputation::KindOf(const sim::SensorSpec& s
 
 double GreedyPrecomputation::ColumnValue(int radius_index, int candidate, int first_step) const {
   // Steps are 1-based (t_1 .. t_K); block b holds coverage indices [b stride, (b + 1) stride).
-  const Column& column = columns_[radius_index][candidate];
+  const Column& column = values_->columns[radius_index][candidate];
   const int f = column.first_block;
   const int blocks = static_cast<int>(column.tail.size()) - 1 + f;
   const int index = TimeIndex(first_step);
@@ -272,7 +272,7 @@ GreedyPlacement GreedyPrecomputation::Place(
   // (path-halving, so each closed candidate is stepped over about once).
   std::vector<std::vector<int>> open(radii_.size());
   for (std::size_t ri = 0; ri < radii_.size(); ++ri) {
-    open[ri].resize(by_total_[ri].size() + 1);
+    open[ri].resize(values_->by_total[ri].size() + 1);
     std::iota(open[ri].begin(), open[ri].end(), 0);
   }
   const auto next_open = [&](int ri, int p) {
@@ -283,8 +283,8 @@ GreedyPlacement GreedyPrecomputation::Place(
   const auto best_alone = [&](int v) {
     const int ri = kinds[v].radius;
     const double r = radii_[ri];
-    const std::vector<double>& totals = column_totals_[ri];
-    const std::vector<int>& order = by_total_[ri];
+    const std::vector<double>& totals = values_->totals[ri];
+    const std::vector<int>& order = values_->by_total[ri];
     const int count = static_cast<int>(order.size());
     std::pair<double, int> best(-1.0, -1);
     for (int p = next_open(ri, 0); p < count; p = next_open(ri, p + 1)) {

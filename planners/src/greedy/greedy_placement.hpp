@@ -82,7 +82,7 @@ class GreedyPrecomputation {
   };
   // candidates_ every h m over the region (cell centres).
   void PlaceCandidates(double h);
-  // columns_, column_totals_ and by_total_ from coverage_, stride_ and steps_per_time_.
+  // values_ from coverage_, stride_ and steps_per_time_.
   void ValueColumns();
   // The first coverage index a value counts from world step first_step (1-based) on.
   int TimeIndex(int first_step) const;
@@ -96,19 +96,24 @@ class GreedyPrecomputation {
   GreedyOptions options_;
   sim::Region region_;
   double time_step_ = 0.1;
-  int steps_ = 0;                             // coverage times: K in open loop
-  int steps_per_time_ = 1;                    // world steps each coverage time stands for
-  int stride_ = 1;                            // coverage times per column block
-  std::vector<Eigen::Vector2d> candidates_;   // row-major: y outer, x inner
-  int candidate_columns_ = 0;                 // candidates per row
-  double candidate_spacing_ = 0.0;            // m between neighbouring candidates
-  std::vector<double> radii_;                 // distinct FoV radii
-  std::vector<std::vector<Column>> columns_;  // [radius][candidate]
-  // columns_[radius][candidate].tail.front(), contiguous, and the candidates by it, largest
-  // first: a site's value never exceeds its total, so Place's scan, for every free vehicle in
-  // every round (n^2 C at n = 200), stops at the first total below the best value found.
-  std::vector<std::vector<double>> column_totals_;
-  std::vector<std::vector<int>> by_total_;
+  int steps_ = 0;                            // coverage times: K in open loop
+  int steps_per_time_ = 1;                   // world steps each coverage time stands for
+  int stride_ = 1;                           // coverage times per column block
+  std::vector<Eigen::Vector2d> candidates_;  // row-major: y outer, x inner
+  int candidate_columns_ = 0;                // candidates per row
+  double candidate_spacing_ = 0.0;           // m between neighbouring candidates
+  std::vector<double> radii_;                // distinct FoV radii
+  // What ValueColumns computes, behind a pointer: Revalued copies the rest of Setup's
+  // precomputation at every closed-loop re-plan and replaces these, so they are never copied.
+  struct Values {
+    std::vector<std::vector<Column>> columns;  // [radius][candidate]
+    // columns[radius][candidate].tail.front(), contiguous, and the candidates by it, largest
+    // first: a site's value never exceeds its total, so Place's scan, for every free vehicle in
+    // every round (n^2 C at n = 200), stops at the first total below the best value found.
+    std::vector<std::vector<double>> totals;
+    std::vector<std::vector<int>> by_total;
+  };
+  std::shared_ptr<const Values> values_;
   std::vector<sim::VehicleDynamics> dynamics_;               // distinct dynamics (kArrival only)
   std::shared_ptr<const std::vector<ArrivalTable>> tables_;  // one per dynamics_
 };

@@ -8,6 +8,8 @@
 //                                          paper_fig5, flown (FlyPlan), seeds 1..SEEDS (20)
 //   build/bin/bench_direct methods [SEEDS] the VIM methods (adjoint_lbfgs, paper, hamiltonian)
 //                                          on paper_fig5 and paper_fig4, flown, seeds 1..SEEDS
+//   build/bin/bench_direct starts [SEEDS]  the default VIM from every init, with and without
+//                                          its second start, against every baseline, flown
 //   build/bin/bench_direct growth          CPU per iteration over n = 2, 5, 9 x K = 25, 50, 100
 //                                          and its fitted log-log slopes in n and in K
 //   build/bin/bench_direct figure DIR      J against CPU time at n = 5, K = 100, one run per
@@ -21,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -430,6 +433,67 @@ void Methods(int seeds) {
   }
 }
 
+// Issue 19 item 4: the default VIM from every `init`, with its second start (greedy) and
+// without, against every baseline, flown, on paper_fig5 and paper_fig4.
+void Starts(int seeds) {
+  std::vector<Setting> settings;
+  for (const char* init : {"greedy", "potential", "grid", "random", "zero"}) {
+    settings.push_back({std::string("vim init=") + init, "vim", {Param("init", init)}});
+    if (std::string(init) != "greedy") {
+      settings.push_back({std::string("vim init=") + init + " second_start=none",
+                          "vim",
+                          {Param("init", init), Param("second_start", "none")}});
+    }
+  }
+  const std::size_t first_baseline = settings.size();
+  settings.push_back({"potential", "potential", {}});
+  settings.push_back({"potential repulsion_gap=fov (tuned)",
+                      "potential",
+                      {Param("repulsion_gap", "fov"), Param("lookahead", "1"),
+                       Param("goal_range", "4"), Param("pd_gain", "3"),
+                       Param("velocity_gain", "1")}});
+  settings.push_back({"potential repulsion_gap=fov", "potential", {Param("repulsion_gap", "fov")}});
+  settings.push_back({"greedy", "greedy", {}});
+  settings.push_back({"grid", "grid", {}});
+  settings.push_back({"random", "random", {}});
+  for (const std::string scenario : {"paper_fig5", "paper_fig4"}) {
+    const std::vector<std::vector<planners::FlownPlan>> flown =
+        FlySeeds(scenario, settings, seeds);
+    PrintSummary(settings, flown);
+    // Above every baseline's flown J, and apart: every pair once apart stays apart, and every
+    // pair that starts too close parts (the flown measures of plan.json).
+    std::printf(
+        "\n| %s: vim setting | seeds above every baseline | ... and apart | start optimised "
+        "from (seeds) |\n|---|---:|---:|---|\n",
+        scenario.c_str());
+    for (std::size_t i = 0; i < first_baseline; ++i) {
+      int above = 0, apart = 0;
+      std::map<std::string, int> starts;
+      for (std::size_t seed = 0; seed < flown[i].size(); ++seed) {
+        const planners::FlownPlan& f = flown[i][seed];
+        double best = -1.0;
+        for (std::size_t b = first_baseline; b < settings.size(); ++b) {
+          best = std::max(best, flown[b][seed].objective);
+        }
+        const bool wins = f.objective > best;
+        above += wins ? 1 : 0;
+        apart += wins && f.separation_violation_once_apart <= planners::kSeparatedViolation &&
+                         f.pairs_never_apart == 0
+                     ? 1
+                     : 0;
+        ++starts[f.report.start + (f.report.fallback.empty() ? "" : " (flew it)")];
+      }
+      std::string from;
+      for (const auto& [start, count] : starts) {
+        from += (from.empty() ? "" : ", ") + start + " " + std::to_string(count);
+      }
+      std::printf("| %s | %d | %d | %s |\n", settings[i].label.c_str(), above, apart,
+                  from.c_str());
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -438,13 +502,16 @@ int main(int argc, char** argv) {
     Paper(argc > 2 ? std::atoi(argv[2]) : 20);
   } else if (mode == "methods") {
     Methods(argc > 2 ? std::atoi(argv[2]) : 20);
+  } else if (mode == "starts") {
+    Starts(argc > 2 ? std::atoi(argv[2]) : 20);
   } else if (mode == "growth") {
     Growth();
   } else if (mode == "figure" && argc > 2) {
     Figure(argv[2]);
   } else {
     std::fprintf(stderr,
-                 "usage: bench_direct paper [SEEDS] | methods [SEEDS] | growth | figure DIR\n");
+                 "usage: bench_direct paper [SEEDS] | methods [SEEDS] | starts [SEEDS] | growth | "
+                 "figure DIR\n");
     return 2;
   }
   return 0;

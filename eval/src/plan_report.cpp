@@ -17,6 +17,7 @@ std::string PlanJson(const sim::Scenario& scenario, const planners::FlownPlan& f
       .Add("converged", flown.report.converged)
       .Add("solver_status", flown.report.solver_status)
       .Add("fallback", flown.report.fallback)
+      .Add("start", flown.report.start)
       .Add("optimised_objective", flown.report.optimised_objective)
       .Add("imposed_separation_violation_m2", flown.report.max_constraint_violation)
       .Add("flown_separation_violation_m2", flown.max_separation_violation)

@@ -17,6 +17,8 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
   std::vector<std::string> init_choices;
   for (const PlannerEntry& entry : init_planners) init_choices.push_back(entry.name);
   init_choices.push_back("zero");
+  std::vector<std::string> second_choices = init_choices;
+  second_choices.push_back("none");
   return {
       {"steps",
        ParamType::kInt,
@@ -35,6 +37,14 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
        "control weight alpha of eq. 17 (Phi = J - (1/K) sum alpha |u|^2)"},
       {"init", ParamType::kChoice, init_choices.front(), std::nullopt, std::nullopt, init_choices,
        "initial guess: the controls a baseline flies from the same starts, or u = 0"},
+      {"second_start",
+       ParamType::kChoice,
+       init_choices.front(),
+       std::nullopt,
+       std::nullopt,
+       second_choices,
+       "a second optimisation from this start when init is another (none: off); the plan "
+       "flown is the better of the two, separated first, then J (plan.json: start)"},
       {"feedback_weight",
        ParamType::kDouble,
        "0.001",
@@ -84,6 +94,7 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
       init_planners_(std::move(init_planners)),
       alpha_(values.Double("alpha")),
       init_(values.Choice("init")),
+      second_start_(values.Choice("second_start")),
       feedback_weight_(values.Double("feedback_weight")),
       loop_(ReadLoopSettings(values)),
       belief_replan_(std::move(belief_replan)) {
@@ -97,12 +108,12 @@ OptimalControlPlanner::OptimalControlPlanner(std::string name, const PlanningCon
   schedule_ = ReplanSchedule(every, loop_.SpacingSteps(scenario), hold_, loop_.closed);
 }
 
-std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline() const {
-  if (init_ == "zero") return nullptr;
+std::unique_ptr<sim::Planner> OptimalControlPlanner::MakeBaseline(const std::string& start) const {
+  if (start == "zero") return nullptr;
   for (const PlannerEntry& entry : init_planners_->init) {
-    if (entry.name == init_) return entry.make(context_, ValidateParams(init_, entry.params, {}));
+    if (entry.name == start) return entry.make(context_, ValidateParams(start, entry.params, {}));
   }
-  throw std::logic_error("initial-guess planner '" + init_ + "' was not handed in");
+  throw std::logic_error("initial-guess planner '" + start + "' was not handed in");
 }
 
 ControlPlan OptimalControlPlanner::InitialGuess(const sim::Scenario& scenario,
@@ -205,34 +216,28 @@ double OptimalControlPlanner::WorldObjective(const sim::Scenario& scenario,
 
 ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
                                         std::span<const Eigen::VectorXd> states,
-                                        int first_plan_step, ControlPlan initial, double* planned_j,
-                                        bool* separated_start, bool* kept_start) {
+                                        int first_plan_step, ControlPlan initial,
+                                        PlanChoice* choice) {
   const ControlProblem problem(context_, scenario, states, plan_steps_, first_plan_step,
                                plan_steps_ - first_plan_step, alpha_, hold_);
   OptimisedPlan result = optimiser_(problem, initial);
   Account(result);
   const int from_step = first_plan_step * hold_;
-  const double start_j = WorldObjective(scenario, states, from_step, initial, hold_);
-  const double final_j = WorldObjective(scenario, states, from_step, result.controls, hold_);
-  // Never fly a plan with a lower J than a start that is as separated (the issue's guarantee).
-  // A separated plan beats a start that breaks separation (a baseline's crossing transits),
-  // whatever their J: overlapping FoVs count shared probability twice.
-  const double final_violation = problem.MaxViolation(result.controls);
-  const bool separates =
-      final_violation <= kSeparatedViolation && problem.MaxViolation(initial) > kSeparatedViolation;
-  const bool keep_start = final_j < start_j && !separates;
-  if (kept_start) *kept_start = keep_start;
+  // Never fly a plan that ranks below its start (the issue's guarantee): a separated plan beats
+  // a start that breaks separation (a baseline's crossing transits) whatever their J, and one
+  // that overlaps more than its start never replaces it.
+  const PlanMerit start{problem.MaxViolation(initial),
+                        WorldObjective(scenario, states, from_step, initial, hold_)};
+  const PlanMerit final{problem.MaxViolation(result.controls),
+                        WorldObjective(scenario, states, from_step, result.controls, hold_)};
+  const bool keep_start = RanksAbove(start, final);
   if (first_plan_step == 0) {
     report_.fallback = keep_start ? "start" : "";
-    report_.optimised_objective = final_j;
+    report_.optimised_objective = final.j;
   }
-  // (*separated_start: the plan won by separating the start, so the baseline's own controls,
-  // which overlap as the start does, are no better.)
-  if (planned_j) *planned_j = keep_start ? start_j : final_j;
-  if (separated_start) *separated_start = separates && !keep_start;
-  ControlPlan flown = keep_start ? std::move(initial) : std::move(result.controls);
-  report_.max_constraint_violation = keep_start ? problem.MaxViolation(flown) : final_violation;
-  return flown;
+  if (choice) *choice = {keep_start ? start : final, start, keep_start};
+  report_.max_constraint_violation = keep_start ? start.violation : final.violation;
+  return keep_start ? std::move(initial) : std::move(result.controls);
 }
 
 void OptimalControlPlanner::Account(const OptimisedPlan& result) {
@@ -248,6 +253,40 @@ void OptimalControlPlanner::Account(const OptimisedPlan& result) {
   append(report_.control_change_history, result.control_change_history);
 }
 
+OptimalControlPlanner::Candidate OptimalControlPlanner::StartFrom(
+    const sim::Scenario& scenario, std::span<const Eigen::VectorXd> initial_states,
+    sim::Planner* baseline) {
+  report_ = {};
+  PlanChoice choice;
+  Candidate c;
+  c.plan = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline),
+                &choice);
+  c.merit = choice.flown;
+  // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
+  // baseline's own world-step controls are the start VIM must not rank below.
+  const PlanMerit world_start{choice.start.violation,
+                              baseline_world_controls_.empty()
+                                  ? 0.0
+                                  : WorldObjective(scenario, initial_states, 0,
+                                                   baseline_world_controls_, 1)};
+  if (!baseline_world_controls_.empty() && RanksAbove(world_start, choice.flown)) {
+    c.tracker = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
+    c.plan = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
+    report_.fallback = "start";
+    c.flown = baseline_world_controls_;
+    c.flown_hold = 1;
+    c.flown_is_plan = false;
+    c.merit = world_start;
+  } else {
+    c.tracker = PlanTracker(scenario, initial_states, c.plan, feedback_weight_);
+    c.flown = c.plan;
+    c.flown_hold = hold_;
+    c.flown_is_plan = !choice.kept_start;
+  }
+  c.report = report_;
+  return c;
+}
+
 void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
                                   std::span<const Eigen::VectorXd> initial_states) {
   // Shared precomputation first, so plan_seconds is the planner's own time only.
@@ -256,29 +295,30 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
   for (const sim::SensorSpec& sensor : scenario.sensors) {
     context_.CoverageField(plan_steps_, sensor.fov_radius);
   }
-  const std::unique_ptr<sim::Planner> baseline = MakeBaseline();
+  const std::unique_ptr<sim::Planner> baseline = MakeBaseline(init_);
+  const bool second = second_start_ != "none" && second_start_ != init_;
+  const std::unique_ptr<sim::Planner> second_baseline =
+      second ? MakeBaseline(second_start_) : nullptr;
   const auto own = std::chrono::steady_clock::now();
   scenario_ = scenario;
-  report_ = {};
   fallback_.reset();
-  double planned_j = 0.0;
-  bool separated_start = false;
-  bool kept_start = false;
-  plan_ = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline.get()),
-               &planned_j, &separated_start, &kept_start);
-  tracker_ = PlanTracker(scenario, initial_states, plan_, feedback_weight_);
-  // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
-  // baseline's own world-step controls are the start VIM must not end below (unless the plan
-  // won by separating what the start did not).
-  if (!baseline_world_controls_.empty() && !separated_start &&
-      WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1) > planned_j) {
-    tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
-    plan_ = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
-    report_.fallback = "start";
-    FallBackIfOverlapping(scenario, initial_states, baseline_world_controls_, 1, false);
-  } else {
-    FallBackIfOverlapping(scenario, initial_states, plan_, hold_, !kept_start);
+  Candidate chosen = StartFrom(scenario, initial_states, baseline.get());
+  chosen.report.start = init_;
+  if (second) {
+    // Globalisation by a second start (issue 19, item 4): the default start, greedy's sites, is
+    // where the optimiser does best; from another, it runs again from there and keeps the
+    // better plan, so the flown plan does not depend on init being well chosen.
+    Candidate other = StartFrom(scenario, initial_states, second_baseline.get());
+    other.report.start = second_start_;
+    const int iterations = chosen.report.iterations + other.report.iterations;
+    if (RanksAbove(other.merit, chosen.merit)) chosen = std::move(other);
+    chosen.report.iterations = iterations;  // both runs' cost
   }
+  plan_ = std::move(chosen.plan);
+  tracker_ = std::move(chosen.tracker);
+  report_ = std::move(chosen.report);
+  FallBackIfOverlapping(scenario, initial_states, chosen.flown, chosen.flown_hold,
+                        chosen.flown_is_plan);
   if (loop_.closed) {
     predictive_grid_ = PredictiveGrid(scenario, context_.Coverage().Grid(), belief_replan_.cell);
   }

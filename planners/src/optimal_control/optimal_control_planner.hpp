@@ -12,6 +12,7 @@
 #include "optimal_control/belief_replan.hpp"
 #include "optimal_control/control_problem.hpp"
 #include "optimal_control/plan_optimiser.hpp"
+#include "optimal_control/plan_ranking.hpp"
 #include "optimal_control/plan_tracker.hpp"
 #include "trackcover/planners/context.hpp"
 #include "trackcover/planners/params.hpp"
@@ -54,9 +55,25 @@ class OptimalControlPlanner : public sim::Planner {
   }
 
  private:
-  // The `init` baseline (nullptr for zero), made before Setup's clock starts: making it builds
-  // its shared per-scenario tables (greedy's candidate columns), which are precomputation.
-  std::unique_ptr<sim::Planner> MakeBaseline() const;
+  // The baseline named `start` (an `init` choice; nullptr for zero), made before Setup's clock
+  // starts: making it builds its shared per-scenario tables (greedy's candidate columns), which
+  // are precomputation.
+  std::unique_ptr<sim::Planner> MakeBaseline(const std::string& start) const;
+  // What Setup would fly from one start: the plan (planner grid: what a re-plan starts from),
+  // how it is flown, its report, and its rank.
+  struct Candidate {
+    ControlPlan plan;
+    PlanTracker tracker;
+    sim::PlanReport report;
+    ControlPlan flown;  // the flown controls, each held flown_hold world steps
+    int flown_hold = 1;
+    bool flown_is_plan = true;  // the optimiser's plan (not its start) is flown
+    PlanMerit merit;
+  };
+  // Optimises from `baseline`'s flown controls (u = 0 for nullptr) and ranks the plan against
+  // the start, on the planner grid and, for the start, at its world steps.
+  Candidate StartFrom(const sim::Scenario& scenario,
+                      std::span<const Eigen::VectorXd> initial_states, sim::Planner* baseline);
   // Flies `baseline` from the starts; keeps its world-step controls in baseline_world_controls_.
   ControlPlan InitialGuess(const sim::Scenario& scenario,
                            std::span<const Eigen::VectorXd> initial_states, sim::Planner* baseline);
@@ -74,12 +91,15 @@ class OptimalControlPlanner : public sim::Planner {
   // J of a plan flown without contacts, at the world's steps from `from_step` to K.
   double WorldObjective(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
                         int from_step, const ControlPlan& plan, int hold) const;
-  // The better of `initial` and the optimiser's plan by WorldObjective, a separated plan before
-  // a start that is not; its J in *planned_j, and in *separated_start whether the plan won by
-  // separating a start that overlaps.
+  // The better of `initial` and the optimiser's plan (RanksAbove: separation, then J by
+  // WorldObjective); what was chosen, and the start's rank, in *choice.
+  struct PlanChoice {
+    PlanMerit flown;
+    PlanMerit start;
+    bool kept_start = false;
+  };
   ControlPlan Plan(const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
-                   int first_plan_step, ControlPlan initial, double* planned_j = nullptr,
-                   bool* separated_start = nullptr, bool* kept_start = nullptr);
+                   int first_plan_step, ControlPlan initial, PlanChoice* choice = nullptr);
   // The optimiser's account of one run, added to the report.
   void Account(const OptimisedPlan& result);
   // Re-plans the remaining horizon from the observed states: from the prior (open loop) or
@@ -97,6 +117,7 @@ class OptimalControlPlanner : public sim::Planner {
   int hold_ = 1;
   double alpha_ = 0.0;
   std::string init_;
+  std::string second_start_;  // "none", or a second start besides init_
   double feedback_weight_ = 1e-3;
   LoopSettings loop_;
   BeliefReplan belief_replan_;

@@ -48,6 +48,9 @@ struct PlanReport {
   std::string fallback;
   // J (at the world's steps, without contacts) of the optimiser's own plan, flown or not.
   std::optional<double> optimised_objective;
+  // Optimising planners: the initial guess the flown plan was optimised from (an `init` or
+  // `second_start` choice); empty for the others.
+  std::string start;
 };
 
 class Planner {

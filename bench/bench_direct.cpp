@@ -447,18 +447,17 @@ void Starts(int seeds) {
   }
   const std::size_t first_baseline = settings.size();
   settings.push_back({"potential", "potential", {}});
-  settings.push_back({"potential repulsion_gap=fov (tuned)",
-                      "potential",
-                      {Param("repulsion_gap", "fov"), Param("lookahead", "1"),
-                       Param("goal_range", "4"), Param("pd_gain", "3"),
-                       Param("velocity_gain", "1")}});
+  settings.push_back(
+      {"potential repulsion_gap=fov (tuned)",
+       "potential",
+       {Param("repulsion_gap", "fov"), Param("lookahead", "1"), Param("goal_range", "4"),
+        Param("pd_gain", "3"), Param("velocity_gain", "1")}});
   settings.push_back({"potential repulsion_gap=fov", "potential", {Param("repulsion_gap", "fov")}});
   settings.push_back({"greedy", "greedy", {}});
   settings.push_back({"grid", "grid", {}});
   settings.push_back({"random", "random", {}});
   for (const std::string scenario : {"paper_fig5", "paper_fig4"}) {
-    const std::vector<std::vector<planners::FlownPlan>> flown =
-        FlySeeds(scenario, settings, seeds);
+    const std::vector<std::vector<planners::FlownPlan>> flown = FlySeeds(scenario, settings, seeds);
     PrintSummary(settings, flown);
     // Above every baseline's flown J, and apart: every pair once apart stays apart, and every
     // pair that starts too close parts (the flown measures of plan.json).
@@ -487,8 +486,7 @@ void Starts(int seeds) {
       for (const auto& [start, count] : starts) {
         from += (from.empty() ? "" : ", ") + start + " " + std::to_string(count);
       }
-      std::printf("| %s | %d | %d | %s |\n", settings[i].label.c_str(), above, apart,
-                  from.c_str());
+      std::printf("| %s | %d | %d | %s |\n", settings[i].label.c_str(), above, apart, from.c_str());
     }
     std::printf("\n");
   }

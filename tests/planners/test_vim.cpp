@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "optimal_control/plan_ranking.hpp"
 #include "planner_test_support.hpp"
 #include "support/workload.hpp"
 #include "trackcover/eval/montecarlo.hpp"
@@ -229,4 +230,40 @@ TEST_CASE("vim never ends below its start, however short its run", "[vim][paper]
   REQUIRE(jumped.report.optimised_objective.has_value());
   CHECK(*jumped.report.optimised_objective < 0.5 * greedy.objective);
   CHECK(vim.report.fallback.empty() == (*vim.report.optimised_objective >= vim.objective * 0.99));
+}
+
+TEST_CASE("plans rank by separation first, then J", "[vim]") {
+  using planners::PlanMerit;
+  using planners::RanksAbove;
+  const PlanMerit separated_low{0.0, 0.05}, separated_high{planners::kSeparatedViolation, 0.06};
+  const PlanMerit overlapping_high{0.5, 0.2}, overlapping_more{2.0, 0.3};
+  CHECK(RanksAbove(separated_high, separated_low));    // both apart: J decides
+  CHECK(RanksAbove(separated_low, overlapping_high));  // apart beats any J bought by overlap
+  CHECK_FALSE(RanksAbove(overlapping_high, separated_low));
+  CHECK(RanksAbove(overlapping_high, overlapping_more));  // less overlap, whatever the J
+  CHECK_FALSE(RanksAbove(separated_low, separated_low));  // strict
+}
+
+TEST_CASE("vim from a poor init flies the better of it and its second start", "[vim]") {
+  // Sensors 30 m from a still target (sigma 2 m): P_d and its gradient are zero where they
+  // start, so from u = 0 the optimiser cannot move; greedy's sites bring them in.
+  const sim::Scenario scenario = StaticTargetScenario({{70.0, 100.0}, {130.0, 100.0}});
+  const std::vector<sim::PlannerParam> quick = {Param("steps", "20")};
+  const auto with = [&](std::vector<sim::PlannerParam> extra) {
+    extra.insert(extra.end(), quick.begin(), quick.end());
+    return Fly(scenario, "vim", extra);
+  };
+  const planners::FlownPlan zero_alone =
+      with({Param("init", "zero"), Param("second_start", "none")});
+  const planners::FlownPlan greedy_alone = with({Param("init", "greedy")});
+  const planners::FlownPlan zero_then_greedy = with({Param("init", "zero")});
+  INFO("J from zero " << zero_alone.objective << ", from greedy " << greedy_alone.objective
+                      << ", from zero with greedy second " << zero_then_greedy.objective);
+  CHECK(zero_alone.report.start == "zero");
+  CHECK(greedy_alone.objective > zero_alone.objective + 0.1);
+  // The same two runs, the better flown: the same trajectories, and both runs' iterations.
+  CHECK(zero_then_greedy.report.start == "greedy");
+  CHECK(zero_then_greedy.objective == greedy_alone.objective);
+  CHECK(zero_then_greedy.report.iterations ==
+        zero_alone.report.iterations + greedy_alone.report.iterations);
 }

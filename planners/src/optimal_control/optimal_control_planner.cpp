@@ -37,11 +37,7 @@ std::vector<ParamDecl> OptimalControlParams(const std::vector<PlannerEntry>& ini
        "control weight alpha of eq. 17 (Phi = J - (1/K) sum alpha |u|^2)"},
       {"init", ParamType::kChoice, init_choices.front(), std::nullopt, std::nullopt, init_choices,
        "initial guess: the controls a baseline flies from the same starts, or u = 0"},
-      {"second_start",
-       ParamType::kChoice,
-       init_choices.front(),
-       std::nullopt,
-       std::nullopt,
+      {"second_start", ParamType::kChoice, init_choices.front(), std::nullopt, std::nullopt,
        second_choices,
        "a second optimisation from this start when init is another (none: off); the plan "
        "flown is the better of the two, separated first, then J (plan.json: start)"},
@@ -259,16 +255,16 @@ OptimalControlPlanner::Candidate OptimalControlPlanner::StartFrom(
   report_ = {};
   PlanChoice choice;
   Candidate c;
-  c.plan = Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline),
-                &choice);
+  c.plan =
+      Plan(scenario, initial_states, 0, InitialGuess(scenario, initial_states, baseline), &choice);
   c.merit = choice.flown;
   // Block-averaging the baseline's controls onto the planner grid can cost a little J; the
   // baseline's own world-step controls are the start VIM must not rank below.
-  const PlanMerit world_start{choice.start.violation,
-                              baseline_world_controls_.empty()
-                                  ? 0.0
-                                  : WorldObjective(scenario, initial_states, 0,
-                                                   baseline_world_controls_, 1)};
+  const PlanMerit world_start{
+      choice.start.violation,
+      baseline_world_controls_.empty()
+          ? 0.0
+          : WorldObjective(scenario, initial_states, 0, baseline_world_controls_, 1)};
   if (!baseline_world_controls_.empty() && RanksAbove(world_start, choice.flown)) {
     c.tracker = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
     c.plan = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from

@@ -13,7 +13,9 @@ struct PlanMerit {
   double j = 0.0;          // J at the world's steps
 };
 
-inline bool Separated(const PlanMerit& m) { return m.violation <= kSeparatedViolation; }
+inline bool Separated(const PlanMerit& m) {
+  return m.violation <= kSeparatedViolation;
+}
 
 // Whether `a` ranks strictly above `b`.
 inline bool RanksAbove(const PlanMerit& a, const PlanMerit& b) {

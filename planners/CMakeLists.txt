@@ -20,6 +20,7 @@ add_library(trackcover_planners
   src/greedy/greedy_placement.cpp
   src/greedy/greedy_planner.cpp
   src/optimal_control/control_problem.cpp
+  src/optimal_control/first_order_optimality.cpp
   src/optimal_control/work_split.cpp
   src/optimal_control/plan_tracker.cpp
   src/optimal_control/optimal_control_planner.cpp

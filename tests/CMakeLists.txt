@@ -40,6 +40,7 @@ add_executable(test_planners
   planners/test_vim_optimizer.cpp
   planners/test_closed_loop.cpp
   planners/test_paper_vim.cpp
+  planners/test_first_order_optimality.cpp
 )
 target_link_libraries(test_planners PRIVATE trackcover::planners trackcover::eval Catch2::Catch2WithMain
                                             trackcover_warnings)

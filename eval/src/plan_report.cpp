@@ -6,6 +6,17 @@ namespace trackcover::eval {
 
 std::string PlanJson(const sim::Scenario& scenario, const planners::FlownPlan& flown,
                      double precompute_seconds, double total_seconds) {
+  // converged is exactly: both residuals within their tolerances, on the method's own plan.
+  sim::JsonObject optimality;
+  if (const auto& o = flown.report.optimality) {
+    optimality.Add("stationarity", o->stationarity)
+        .Add("stationarity_tolerance", o->stationarity_tolerance)
+        .Add("stationarity_absolute", o->stationarity_absolute)
+        .Add("separation_violation_m2", o->separation_violation_m2)
+        .Add("separation_tolerance_m2", o->separation_tolerance_m2)
+        .Add("multipliers", o->multipliers)
+        .Add("stationarity_history", o->stationarity_history);
+  }
   sim::JsonObject json;
   json.Add("scenario", scenario.name)
       .Add("planner", scenario.planner.name)
@@ -18,6 +29,7 @@ std::string PlanJson(const sim::Scenario& scenario, const planners::FlownPlan& f
       .Add("solver_status", flown.report.solver_status)
       .Add("fallback", flown.report.fallback)
       .Add("optimised_objective", flown.report.optimised_objective)
+      .AddRaw("optimality", flown.report.optimality ? optimality.Text(false) : "null")
       .Add("imposed_separation_violation_m2", flown.report.max_constraint_violation)
       .Add("flown_separation_violation_m2", flown.max_separation_violation)
       .Add("flown_separation_violation_once_apart_m2", flown.separation_violation_once_apart)

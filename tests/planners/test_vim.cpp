@@ -135,7 +135,9 @@ TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
   CHECK(vim.max_separation_violation <= 1e-3);
   CHECK(direct.max_separation_violation <= 1e-3);
   CHECK(sqp.max_separation_violation <= 1e-3);
-  CHECK(sqp.report.converged);
+  // SLSQP stops on Phi's relative change (FTOL_REACHED), short of the first-order test that
+  // `converged` means (test_first_order_optimality.cpp).
+  CHECK_FALSE(sqp.report.converged);
   CHECK(direct.report.fallback.empty());
 }
 

@@ -81,7 +81,7 @@ BoxQuasiNewtonResult MinimiseOnBox(const BoxObjective& f, Eigen::VectorXd x0, do
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     const Eigen::VectorXd projected_step = (x - g).cwiseMax(lower).cwiseMin(upper) - x;
     const double stationarity = projected_step.cwiseAbs().maxCoeff();
-    if (stationarity == 0.0) {
+    if (stationarity <= settings.tolerance_stationarity) {
       result.converged = true;
       break;
     }

@@ -18,6 +18,9 @@ struct BoxQuasiNewtonSettings {
   int memory = 8;                // (s, y) pairs kept
   double tolerance_f = 1e-7;     // stop when |f change| / |f| stays below this for 3 iterations
   double tolerance_step = 1e-6;  // ... or when a step moves no variable by more than this
+  // ... or when || P(x - grad) - x ||_inf is at most this (first-order optimal on the box; 0:
+  // only where it is exactly 0).
+  double tolerance_stationarity = 0.0;
   // Called after every accepted iteration with the largest variable change; the objective's
   // last evaluation was at the accepted point. Returning false ends the minimisation there
   // (not converged, `stopped`).

@@ -1,6 +1,7 @@
 #include "optimal_control/direct_planner.hpp"
 
 #include "optimal_control/direct_nlp.hpp"
+#include "optimal_control/first_order_optimality.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/slsqp_direct.hpp"
 #include "trackcover/sim/resources.hpp"
@@ -101,7 +102,12 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners,
           OptimisedPlan plan;
           plan.controls = std::move(r.controls);
           plan.iterations = r.iterations;
-          plan.converged = r.converged;
+          // The same test as vim's, at multipliers fitted to the plan (the solvers' own are
+          // not in the augmented Lagrangian's form, or not handed out at all).
+          plan.optimality = MeasureFirstOrderOptimality(
+              problem, plan.controls, EstimateSeparationMultipliers(problem, plan.controls));
+          plan.multipliers = "least-squares fit on the pair-steps within 0.01 m of touching";
+          plan.converged = plan.optimality.Met(plan.tolerances);
           plan.solver_status = std::move(r.status);
           plan.objective_history = std::move(r.objective_history);
           return plan;

@@ -181,6 +181,7 @@ void OptimalControlPlanner::FallBackIfOverlapping(const sim::Scenario& scenario,
   }
   if (!KeepsApart(scenario, positions)) return;
   report_.fallback = entry.name + " (its FoVs kept apart; neither the plan nor its start were)";
+  report_.converged = false;  // not the method's own end point
   report_.max_constraint_violation = fallback->Report().max_constraint_violation;
   fallback_ = std::move(fallback);
 }
@@ -222,6 +223,7 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
       final_violation <= kSeparatedViolation && problem.MaxViolation(initial) > kSeparatedViolation;
   const bool keep_start = final_j < start_j && !separates;
   if (kept_start) *kept_start = keep_start;
+  if (keep_start) report_.converged = false;  // the start, not the method's end point
   if (first_plan_step == 0) {
     report_.fallback = keep_start ? "start" : "";
     report_.optimised_objective = final_j;
@@ -237,7 +239,17 @@ ControlPlan OptimalControlPlanner::Plan(const sim::Scenario& scenario,
 
 void OptimalControlPlanner::Account(const OptimisedPlan& result) {
   report_.iterations += result.iterations;
-  report_.converged = result.converged;
+  // Exactly the first-order test at the method's own plan (a fallback clears it afterwards).
+  report_.converged = result.optimality.Met(result.tolerances);
+  sim::OptimalityReport optimality;
+  optimality.stationarity = result.optimality.stationarity;
+  optimality.stationarity_tolerance = result.tolerances.stationarity;
+  optimality.stationarity_absolute = result.optimality.stationarity_absolute;
+  optimality.separation_violation_m2 = result.optimality.separation_violation;
+  optimality.separation_tolerance_m2 = result.tolerances.violation;
+  optimality.multipliers = result.multipliers;
+  optimality.stationarity_history = result.stationarity_history;
+  if (result.optimality.measured) report_.optimality = std::move(optimality);
   report_.solver_status = result.solver_status;
   const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
     to.insert(to.end(), from.begin(), from.end());
@@ -275,6 +287,7 @@ void OptimalControlPlanner::Setup(const sim::Scenario& scenario,
     tracker_ = PlanTracker(scenario, initial_states, baseline_world_controls_, feedback_weight_);
     plan_ = BlockMeans(baseline_world_controls_, hold_);  // what a re-plan starts from
     report_.fallback = "start";
+    report_.converged = false;
     FallBackIfOverlapping(scenario, initial_states, baseline_world_controls_, 1, false);
   } else {
     FallBackIfOverlapping(scenario, initial_states, plan_, hold_, !kept_start);

@@ -49,11 +49,20 @@ double Dot(const ControlPlan& a, const ControlPlan& b) {
 // How a round at fixed multipliers ended.
 enum class RoundEnd { kConverged, kIterationLimit, kStacked };
 
-void Record(VimResult& result, const ProblemValue& value, double control_change = 0.0) {
+// stationarity: K times the projected gradient (first_order_optimality.hpp), NaN where the
+// method does not see it.
+void Record(VimResult& result, const ProblemValue& value, double control_change,
+            double stationarity) {
   result.merit_history.push_back(value.merit);
   result.coverage_history.push_back(value.coverage);
   result.violation_history.push_back(value.max_violation);
   result.control_change_history.push_back(control_change);
+  result.stationarity_history.push_back(stationarity);
+}
+
+// The absolute stationarity a round may stop at (0: only an exactly stationary point).
+double StationarityStop(const ControlProblem& problem, const VimSettings& settings) {
+  return settings.stop_on_optimality ? settings.optimality.stationarity / problem.NumSteps() : 0.0;
 }
 
 // An accepted iteration: counted, reported, and whether it stacked the sensors (J past the
@@ -76,6 +85,8 @@ RoundEnd HamiltonianRound(const ControlProblem& problem, const SeparationMultipl
   ControlPlan grad, costate_b;
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
   ++result.evaluations;
+  if (ProjectedGradientNorm(u, grad) <= StationarityStop(problem, settings))
+    return RoundEnd::kConverged;
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     ControlPlan direction = Eq23Control(costate_b, problem.Alpha(), steps);
     double max_step = 0.0;
@@ -113,8 +124,10 @@ RoundEnd HamiltonianRound(const ControlProblem& problem, const SeparationMultipl
         std::abs(candidate_value.merit - value.merit) / std::max(std::abs(value.merit), 1e-300);
     u = std::move(candidate);
     value = candidate_value;
-    Record(result, value, beta * max_step);
+    const double stationarity = ProjectedGradientNorm(u, grad);
+    Record(result, value, beta * max_step, problem.NumSteps() * stationarity);
     if (Accepted(result, value, multipliers.rho, settings)) return RoundEnd::kStacked;
+    if (stationarity <= StationarityStop(problem, settings)) return RoundEnd::kConverged;
     if (merit_change < settings.tolerance_merit && beta * max_step < settings.tolerance_control) {
       return RoundEnd::kConverged;
     }
@@ -137,8 +150,9 @@ RoundEnd QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipl
   qn.max_iterations = settings.max_iterations;
   qn.tolerance_f = settings.tolerance_merit;
   qn.tolerance_step = settings.tolerance_control;
+  qn.tolerance_stationarity = StationarityStop(problem, settings);
   qn.on_iteration = [&](double change) {
-    Record(result, last, change);
+    Record(result, last, change, problem.NumSteps() * ProjectedGradientNorm(u, grad));
     return !Accepted(result, last, multipliers.rho, settings);
   };
   const BoxQuasiNewtonResult solved = MinimiseOnBox(negative_merit, Flatten(u), -1.0, 1.0, qn);
@@ -156,7 +170,8 @@ RoundEnd PaperRound(const ControlProblem& problem, const SeparationMultipliers& 
   const PaperRoundResult round = PaperVimRound(
       problem, multipliers, settings.paper, settings.max_iterations, u,
       [&](const ProblemValue& value, double change) {
-        Record(result, value, change);
+        // The round's own iterates are not handed out: their stationarity is not seen here.
+        Record(result, value, change, std::numeric_limits<double>::quiet_NaN());
         ++accepted;
         if (settings.progress) {
           settings.progress(
@@ -183,8 +198,11 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
   for (auto& row : u) {
     for (Eigen::Vector2d& v : row) v = v.cwiseMax(-1.0).cwiseMin(1.0);
   }
+  const auto record_point = [&](const ProblemValue& at) {
+    Record(result, at, 0.0, MeasureFirstOrderOptimality(problem, u, multipliers).stationarity);
+  };
   ProblemValue value = problem.Evaluate(u, multipliers);
-  Record(result, value);
+  record_point(value);
   double previous_violation = -1.0;
   for (int round = 0; round < settings.max_rounds; ++round) {
     result.round_starts.push_back(static_cast<int>(result.merit_history.size()) - 1);
@@ -205,7 +223,6 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
     }
     value = problem.Evaluate(u, multipliers);
     if (round == 0) result.first_round_coverage = value.coverage;
-    result.converged = end == RoundEnd::kConverged && value.max_violation <= settings.max_violation;
     if (value.max_violation <= settings.max_violation) break;
     // Stacked beyond what separated FoVs hold, or parted below the start: with a restart to go
     // to (a finite give_up_below), this run is not worth finishing.
@@ -221,8 +238,11 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
     previous_violation = value.max_violation;
     problem.UpdateMultipliers(u, multipliers);
     value = problem.Evaluate(u, multipliers);
-    Record(result, value);
+    record_point(value);
   }
+  // The test at the end, at the multipliers the plan was last optimised or updated with.
+  result.optimality = MeasureFirstOrderOptimality(problem, u, multipliers);
+  result.converged = result.optimality.Met(settings.optimality);
   result.controls = std::move(u);
   result.value = value;
   result.multipliers = std::move(multipliers);
@@ -258,6 +278,7 @@ VimResult Joined(const VimResult& before, const VimResult& after, const VimResul
   joined.coverage_history = join(before.coverage_history, after.coverage_history);
   joined.violation_history = join(before.violation_history, after.violation_history);
   joined.control_change_history = join(before.control_change_history, after.control_change_history);
+  joined.stationarity_history = join(before.stationarity_history, after.stationarity_history);
   joined.round_starts = before.round_starts;
   for (const int round_start : after.round_starts) {
     joined.round_starts.push_back(round_start + static_cast<int>(before.merit_history.size()));
@@ -337,7 +358,10 @@ VimResult RunVim(const ControlProblem& problem, ControlPlan initial, const VimSe
   VimResult held_result;
   held_result.controls = std::move(held);
   held_result.value = problem.Evaluate(held_result.controls, SeparationMultipliers{});
-  held_result.converged = coarse_result.converged;
+  held_result.multipliers = coarse_result.multipliers;
+  held_result.optimality =
+      MeasureFirstOrderOptimality(problem, held_result.controls, held_result.multipliers);
+  held_result.converged = held_result.optimality.Met(settings.optimality);
   const bool keep_refined =
       !RanksAbove(held_result.value, refined.value, held_result.value, settings.max_violation);
   VimResult joined = Joined(coarse_result, refined, keep_refined ? refined : held_result);

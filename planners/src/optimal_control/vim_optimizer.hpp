@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "optimal_control/control_problem.hpp"
+#include "optimal_control/first_order_optimality.hpp"
 #include "optimal_control/paper_vim.hpp"
 
 namespace trackcover::planners {
@@ -45,6 +46,11 @@ struct VimSettings {
   double tolerance_merit = 1e-6;               // relative change of Phi
   double tolerance_control = 1e-6;             // max |u change| per iteration
   double max_violation = kSeparatedViolation;  // m^2: separation counted as met at or below this
+  // The first-order test (first_order_optimality.hpp) that `converged` means; with
+  // stop_on_optimality a round also ends as soon as its stationarity is within the tolerance
+  // (the separation's half of the test ends the rounds, at max_violation).
+  OptimalityTolerances optimality;
+  bool stop_on_optimality = true;
   // Coverage first: the first round barely separates (sensors may pass through one another on
   // the way to the belief's mass); the weight grows 10x per round that does not cut the
   // violation by 4x. 1/m^2 per step against P_d gradients of ~1e-3 per m.
@@ -88,13 +94,16 @@ struct VimResult {
   int evaluations = 0;     // of Phi and its gradient
   int levels = 1;          // 2: coarse to fine
   bool restarted = false;  // the restart at restart_rho ran (on some level), kept or not
-  bool converged = false;
+  bool converged = false;  // optimality.Met(settings.optimality)
+  // At the end: the augmented Lagrangian's at the final multipliers, and the separation's.
+  FirstOrderOptimality optimality;
   double first_round_coverage = 0.0;  // J on the planner grid after the first round
   // Per accepted iteration (the first entry is the start, and each multiplier update adds one):
   std::vector<double> merit_history;           // Phi, non-decreasing within a round
   std::vector<double> coverage_history;        // J on the planner grid
   std::vector<double> violation_history;       // max c_il, m^2
   std::vector<double> control_change_history;  // max |u change| (0 for the start and updates)
+  std::vector<double> stationarity_history;    // K || P(u + g) - u ||, at its multipliers
   std::vector<int> round_starts;               // index where each round begins
   SeparationMultipliers multipliers;           // at the end
 };

@@ -23,6 +23,8 @@ constexpr int kReplanRoundIterations = 15;
 PlanOptimiser VimOptimiser(const VimSettings& settings) {
   return [settings](const ControlProblem& problem, ControlPlan initial) {
     VimResult r = RunVim(problem, std::move(initial), settings);
+    // The paper's round does not hand out its iterates' gradients (NaN entries): none reported.
+    if (settings.method == VimMethod::kPaper) r.stationarity_history.clear();
     return OptimisedPlan{std::move(r.controls),
                          r.iterations,
                          r.converged,
@@ -30,7 +32,11 @@ PlanOptimiser VimOptimiser(const VimSettings& settings) {
                          std::move(r.merit_history),
                          std::move(r.coverage_history),
                          std::move(r.violation_history),
-                         std::move(r.control_change_history)};
+                         std::move(r.control_change_history),
+                         r.optimality,
+                         settings.optimality,
+                         "augmented Lagrangian's, final",
+                         std::move(r.stationarity_history)};
   };
 }
 
@@ -55,6 +61,7 @@ VimSettings ReadVimSettings(const ParamValues& values) {
   settings.coarse_steps = values.Int("coarse_steps");
   settings.refine_budget = values.Double("refine_budget");
   settings.threads = values.Int("threads");
+  settings.optimality.stationarity = values.Double("stationarity_tolerance");
   return settings;
 }
 
@@ -167,6 +174,15 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           {},
                           "a round ends when Phi changes by less than this (relative) in three "
                           "iterations running, or no control moves by more than this"});
+  entry.params.push_back({"stationarity_tolerance",
+                          ParamType::kDouble,
+                          "1e-4",
+                          0.0,
+                          1.0,
+                          {},
+                          "converged means K || P_box(u + grad L) - u ||_inf (L: the augmented "
+                          "Lagrangian at the final multipliers) at most this, and separation "
+                          "within 1e-3 m^2; a round also stops there"});
   entry.params.push_back({"coarse_steps",
                           ParamType::kInt,
                           "100",

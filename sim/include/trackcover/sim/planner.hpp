@@ -27,6 +27,19 @@ struct Observation {
   bool new_detection = false;  // some sensor reported a detection at the end of the last step
 };
 
+// An optimising planner's first-order optimality at the plan its method ends with (planners'
+// first_order_optimality.hpp says how it is measured): `converged` is exactly both within
+// their tolerances, on the method's own plan.
+struct OptimalityReport {
+  double stationarity = 0.0;  // K || P_box(u + grad L) - u ||_inf, per control
+  double stationarity_tolerance = 0.0;
+  double stationarity_absolute = 0.0;    // || P_box(u + grad L) - u ||_inf
+  double separation_violation_m2 = 0.0;  // max (r_i + r_l)^2 - ||s_i - s_l||^2 over its times
+  double separation_tolerance_m2 = 0.0;
+  std::string multipliers;  // which multipliers the Lagrangian's gradient was taken at
+  std::vector<double> stationarity_history;  // per accepted iteration, where the method sees it
+};
+
 // What a planner says about its own planning, for plan.json and benchmark logs.
 struct PlanReport {
   int iterations = 0;
@@ -48,6 +61,7 @@ struct PlanReport {
   std::string fallback;
   // J (at the world's steps, without contacts) of the optimiser's own plan, flown or not.
   std::optional<double> optimised_objective;
+  std::optional<OptimalityReport> optimality;  // optimising planners only
 };
 
 class Planner {

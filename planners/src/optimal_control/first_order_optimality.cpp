@@ -104,6 +104,35 @@ Eigen::VectorXd OptimalityNonNegativeFit(const Eigen::MatrixXd& a, const Eigen::
   return x;
 }
 
+// The same fit by coordinate descent on the sparse columns, for more pair-steps than the
+// active-set method's dense solves afford: a fit short of the best only overstates the
+// stationarity measured with it, so the test stays conservative.
+std::vector<double> OptimalityCoordinateFit(const std::vector<OptimalityColumn>& columns,
+                                            const std::vector<int>& row_of, std::vector<double> r,
+                                            int sweeps) {
+  std::vector<double> gamma(columns.size(), 0.0);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    double largest_move = 0.0;
+    for (std::size_t a = 0; a < columns.size(); ++a) {
+      double slope = 0.0, curvature = 0.0;
+      for (const auto& [e, c] : columns[a]) {
+        if (row_of[e] < 0) continue;
+        slope += r[e] * c;
+        curvature += c * c;
+      }
+      if (curvature <= 0.0) continue;
+      const double next = std::max(0.0, gamma[a] - slope / curvature);
+      const double move = next - gamma[a];
+      if (move == 0.0) continue;
+      for (const auto& [e, c] : columns[a]) r[e] += move * c;
+      gamma[a] = next;
+      largest_move = std::max(largest_move, std::abs(move));
+    }
+    if (largest_move == 0.0) break;
+  }
+  return gamma;
+}
+
 }  // namespace
 
 SeparationMultipliers EstimateSeparationMultipliers(const ControlProblem& problem,
@@ -148,22 +177,29 @@ SeparationMultipliers EstimateSeparationMultipliers(const ControlProblem& proble
   for (std::size_t e = 0; e < flat_u.size(); ++e) {
     if (std::abs(flat_u[e]) < 1.0 - 1e-9) row_of[e] = rows++;
   }
-  Eigen::MatrixXd fit = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(columns.size()));
-  Eigen::VectorXd b(rows);
-  for (std::size_t e = 0; e < flat_u.size(); ++e) {
-    if (row_of[e] >= 0) b[row_of[e]] = -base[e];
-  }
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    for (const auto& [e, value] : columns[c]) {
-      if (row_of[e] >= 0) fit(row_of[e], static_cast<Eigen::Index>(c)) = value;
+  // Dense active-set solves while their QRs (rows x pairs^2 per pass) stay small: the sizes
+  // direct is for.
+  const double dense_work = static_cast<double>(rows) * static_cast<double>(columns.size()) *
+                            static_cast<double>(columns.size());
+  std::vector<double> gamma;
+  if (dense_work > 1e8 || rows == 0) {
+    gamma = OptimalityCoordinateFit(columns, row_of, base, 1000);
+  } else {
+    Eigen::MatrixXd fit = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(columns.size()));
+    Eigen::VectorXd b(rows);
+    for (std::size_t e = 0; e < flat_u.size(); ++e) {
+      if (row_of[e] >= 0) b[row_of[e]] = -base[e];
     }
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      for (const auto& [e, value] : columns[c]) {
+        if (row_of[e] >= 0) fit(row_of[e], static_cast<Eigen::Index>(c)) = value;
+      }
+    }
+    // Scaled to O(1) for the fit's tolerances: gradients here are ~1e-4.
+    const double scale = std::max(fit.cwiseAbs().maxCoeff(), 1e-300);
+    const Eigen::VectorXd fitted = OptimalityNonNegativeFit(fit / scale, b / scale);
+    gamma.assign(fitted.data(), fitted.data() + fitted.size());
   }
-  // Scaled to O(1) for the fit's tolerances: gradients here are ~1e-4.
-  const double scale = std::max(fit.cwiseAbs().maxCoeff(), 1e-300);
-  const Eigen::VectorXd fitted =
-      rows > 0 ? Eigen::VectorXd(OptimalityNonNegativeFit(fit / scale, b / scale))
-               : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(columns.size()));
-  std::vector<double> gamma(fitted.data(), fitted.data() + fitted.size());
   SeparationMultipliers estimated = none;
   for (std::size_t a = 0; a < keys.size(); ++a) {
     if (gamma[a] > 0.0) estimated.gamma.emplace_back(keys[a], gamma[a]);

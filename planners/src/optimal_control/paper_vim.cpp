@@ -115,12 +115,25 @@ PaperRoundResult PaperVimRound(const ControlProblem& problem,
       costate_b = EulerCostateProducts(problem, problem.StateGradient());
     }
     if (value) *value = v;
+    // || P_box(u + dPhi/du) - u ||_inf, dPhi/du_k = B_d^T lambda_{k+1} - 2 alpha u_k / K: the
+    // first-order test (first_order_optimality.hpp).
+    const double weight = 2.0 * problem.Alpha() / problem.NumSteps();
+    result.stationarity = 0.0;
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      for (std::size_t i = 0; i < u[k].size(); ++i) {
+        const Eigen::Vector2d moved =
+            (u[k][i] + costate_b[k][i] - weight * u[k][i]).cwiseMax(-1.0).cwiseMin(1.0);
+        result.stationarity =
+            std::max(result.stationarity, (moved - u[k][i]).cwiseAbs().maxCoeff());
+      }
+    }
     return Eq23Control(costate_b, problem.Alpha(), problem.NumSteps());
   };
   ControlPlan target = law(nullptr);
   result.residual = MaxDifference(target, u);
   for (; result.iterations < max_iterations; ++result.iterations) {
     if (result.residual <= settings.tolerance) break;
+    if (result.stationarity <= settings.stationarity_stop) break;
     const int l = settings.first_iteration + first_iteration + result.iterations;
     const double beta = settings.relaxation == PaperRelaxation::kNone ? 1.0 : 2.0 / (l + 2.0);
     for (std::size_t k = 0; k < u.size(); ++k) {
@@ -132,7 +145,8 @@ PaperRoundResult PaperVimRound(const ControlProblem& problem,
     result.residual = MaxDifference(target, u);
     on_iteration(value, change);
   }
-  result.converged = result.residual <= settings.tolerance;
+  result.converged =
+      result.residual <= settings.tolerance || result.stationarity <= settings.stationarity_stop;
   return result;
 }
 

@@ -62,6 +62,9 @@ struct PaperVimSettings {
   NestedIntegrals integrals = NestedIntegrals::kRunningSums;
   PaperRelaxation relaxation = PaperRelaxation::kOpenLoop;
   double tolerance = 1e-3;  // fixed-point residual max |u* - u| counted as converged
+  // ... and a round also ends when || P_box(u + dPhi/du) - u ||_inf is at most this (the
+  // first-order test, first_order_optimality.hpp; 0: never). RunVim sets it.
+  double stationarity_stop = 0.0;
   // l of the first iteration: a refinement continues its coarse level's sequence (RunVim).
   int first_iteration = 0;
 };
@@ -70,7 +73,8 @@ struct PaperRoundResult {
   bool converged = false;  // the fixed-point residual fell to the tolerance
   int iterations = 0;
   int evaluations = 0;
-  double residual = 0.0;  // max |u* - u| at the round's end
+  double residual = 0.0;      // max |u* - u| at the round's end
+  double stationarity = 0.0;  // || P_box(u + dPhi/du) - u ||_inf there
 };
 
 // One round of the iteration at fixed multipliers, from u (overwritten with the last iterate).

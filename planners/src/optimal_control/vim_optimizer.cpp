@@ -167,8 +167,10 @@ RoundEnd QuasiNewtonRound(const ControlProblem& problem, const SeparationMultipl
 RoundEnd PaperRound(const ControlProblem& problem, const SeparationMultipliers& multipliers,
                     const VimSettings& settings, ControlPlan& u, VimResult& result) {
   int accepted = 0;
+  PaperVimSettings paper = settings.paper;
+  paper.stationarity_stop = StationarityStop(problem, settings);
   const PaperRoundResult round = PaperVimRound(
-      problem, multipliers, settings.paper, settings.max_iterations, u,
+      problem, multipliers, paper, settings.max_iterations, u,
       [&](const ProblemValue& value, double change) {
         // The round's own iterates are not handed out: their stationarity is not seen here.
         Record(result, value, change, std::numeric_limits<double>::quiet_NaN());

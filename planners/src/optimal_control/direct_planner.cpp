@@ -103,10 +103,17 @@ PlannerEntry DirectPlannerEntry(std::vector<PlannerEntry> init_planners,
           plan.controls = std::move(r.controls);
           plan.iterations = r.iterations;
           // The same test as vim's, at multipliers fitted to the plan (the solvers' own are
-          // not in the augmented Lagrangian's form, or not handed out at all).
+          // not in the augmented Lagrangian's form, or not handed out at all). A plan that
+          // breaks the separation fails the test on that alone: no fit (one evaluation per
+          // pair-step, ~30 s for paper_fig5's stacked sensors), Phi's own gradient.
+          plan.tolerances = {};
+          const bool apart = problem.MaxViolation(plan.controls) <= plan.tolerances.violation;
           plan.optimality = MeasureFirstOrderOptimality(
-              problem, plan.controls, EstimateSeparationMultipliers(problem, plan.controls));
-          plan.multipliers = "least-squares fit on the pair-steps within 0.01 m of touching";
+              problem, plan.controls,
+              apart ? EstimateSeparationMultipliers(problem, plan.controls)
+                    : SeparationMultipliers{});
+          plan.multipliers = apart ? "least-squares fit on the pair-steps within 0.01 m of touching"
+                                   : "none (the plan breaks the separation)";
           plan.converged = plan.optimality.Met(plan.tolerances);
           plan.solver_status = std::move(r.status);
           plan.objective_history = std::move(r.objective_history);

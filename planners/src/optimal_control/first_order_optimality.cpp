@@ -154,6 +154,10 @@ SeparationMultipliers EstimateSeparationMultipliers(const ControlProblem& proble
     }
   }
   if (keys.empty()) return none;
+  // One evaluation per column: beyond this many the fit keeps the first (earliest) ones (a
+  // poorer fit only overstates the stationarity).
+  constexpr std::size_t kMaxFitColumns = 2000;
+  if (keys.size() > kMaxFitColumns) keys.resize(kMaxFitColumns);
   ControlPlan grad;
   problem.Evaluate(u, none, &grad);
   const std::vector<double> base = FlattenOptimalityGradient(grad);

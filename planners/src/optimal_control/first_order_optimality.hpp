@@ -46,7 +46,10 @@ FirstOrderOptimality MeasureFirstOrderOptimality(const ControlProblem& problem,
 // hands out none, Ipopt's are on another scaling of another constraint): gamma >= 0 on the
 // pair-steps within `slack` m of touching, the least-squares fit that makes the projected
 // gradient of Phi - sum gamma h smallest (h = r_i + r_l - ||s_i - s_l||, the augmented
-// Lagrangian's form), by coordinate descent. A tiny weight rho keeps Evaluate's term on.
+// Lagrangian's form): Lawson-Hanson's active set while it is small, coordinate descent beyond,
+// on at most 2000 pair-steps (the earliest). The measure at any gamma >= 0 bounds its best over
+// multipliers from above, so a poorer fit never makes a plan look converged. A tiny weight rho
+// keeps Evaluate's term on.
 SeparationMultipliers EstimateSeparationMultipliers(const ControlProblem& problem,
                                                     const ControlPlan& u, double slack = 0.01);
 

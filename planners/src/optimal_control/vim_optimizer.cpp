@@ -85,8 +85,9 @@ RoundEnd HamiltonianRound(const ControlProblem& problem, const SeparationMultipl
   ControlPlan grad, costate_b;
   ProblemValue value = problem.Evaluate(u, multipliers, &grad, &costate_b);
   ++result.evaluations;
-  if (ProjectedGradientNorm(u, grad) <= StationarityStop(problem, settings))
+  if (ProjectedGradientNorm(u, grad) <= StationarityStop(problem, settings)) {
     return RoundEnd::kConverged;
+  }
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     ControlPlan direction = Eq23Control(costate_b, problem.Alpha(), steps);
     double max_step = 0.0;

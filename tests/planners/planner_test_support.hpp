@@ -10,6 +10,7 @@
 
 #include "support/paper_fig5.hpp"
 #include "trackcover/planners/context.hpp"
+#include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/params.hpp"
 #include "trackcover/planners/registry.hpp"
 
@@ -43,6 +44,35 @@ inline sim::Scenario StillTargetScenario(const Eigen::Vector2d& mean, double var
   still.speed = sim::ScalarDistribution::Uniform(0.0, max_speed);
   s.targets[0].model.intervals = {still};
   return s;
+}
+
+// A target that stays put: x1 ~ N((100, 100), 4 I), speed at most 5 cm/s, over 20 s; one 5 m
+// sensor on a 5 m/s single integrator at each start. P_d(s) peaks at the mean, so the optimum
+// is to fly there as fast as the bounds allow and stay.
+inline sim::Scenario StaticTargetScenario(const std::vector<Eigen::Vector2d>& starts) {
+  sim::Scenario s = StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 20.0);
+  s.name = "static_target";
+  s.seed = 1;
+  for (const Eigen::Vector2d& p : starts) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.hull_radius = 0.5;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
+    sensor.initial_position = p;
+    s.sensors.push_back(sensor);
+  }
+  return s;
+}
+
+// `planner` with `params` set up and flown (FlyPlan) on `scenario`, its own precomputation.
+inline FlownPlan FlyPlanner(const sim::Scenario& scenario, const std::string& planner,
+                            std::vector<sim::PlannerParam> params = {}) {
+  sim::Scenario with_planner = scenario;
+  with_planner.planner.name = planner;
+  with_planner.planner.params = std::move(params);
+  const PlanningContext context(with_planner);
+  auto p = BuiltinPlanners().Create(context);
+  return FlyPlan(context, *p, with_planner);
 }
 
 // A plan of `steps` rows of n controls, each component uniform in [-bound, bound], drawn row by

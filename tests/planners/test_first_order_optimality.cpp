@@ -9,50 +9,21 @@
 #include "trackcover/planners/registry.hpp"
 
 using namespace trackcover;
+using planners::testing::FlyPlanner;
 using planners::testing::Param;
-
-namespace {
-
-// A still target, x1 ~ N((100, 100), 4 I): P_d peaks at the mean, so the optimum is to fly
-// there at full speed (controls on the bound, pushed outward) and hold (interior, gradient 0).
-sim::Scenario OptimalityStaticScenario(std::vector<Eigen::Vector2d> starts) {
-  sim::Scenario s = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 20.0);
-  s.name = "static_target";
-  s.seed = 1;
-  for (const Eigen::Vector2d& p : starts) {
-    sim::SensorSpec sensor;
-    sensor.fov_radius = 5.0;
-    sensor.hull_radius = 0.5;
-    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
-    sensor.initial_position = p;
-    s.sensors.push_back(sensor);
-  }
-  return s;
-}
-
-planners::FlownPlan FlyForOptimality(const sim::Scenario& scenario, const std::string& planner,
-                                     std::vector<sim::PlannerParam> params) {
-  sim::Scenario with_planner = scenario;
-  with_planner.planner.name = planner;
-  with_planner.planner.params = std::move(params);
-  const planners::PlanningContext context(with_planner);
-  auto p = planners::BuiltinPlanners().Create(context);
-  return planners::FlyPlan(context, *p, with_planner);
-}
-
-}  // namespace
+using planners::testing::StaticTargetScenario;
 
 TEST_CASE("first-order test: vim converges at a static target's optimum, not after one step",
           "[vim][optimality]") {
-  const sim::Scenario scenario = OptimalityStaticScenario({{88.0, 100.0}});
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
   // (hamiltonian's line search stalls at stationarity ~1 there: not converged, and says so.)
   const std::string method = "adjoint_lbfgs";
   // The merit-change and step tests off (tolerance 1e-12), so only the first-order test or the
   // cap can end the run: it must end on the test, well before the cap.
   const planners::FlownPlan vim =
-      FlyForOptimality(scenario, "vim",
-                       {Param("init", "zero"), Param("steps", "50"), Param("method", method),
-                        Param("tolerance", "1e-12"), Param("max_iterations", "3000")});
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("steps", "50"), Param("method", method),
+                  Param("tolerance", "1e-12"), Param("max_iterations", "3000")});
   REQUIRE(vim.report.optimality.has_value());
   const sim::OptimalityReport& o = *vim.report.optimality;
   INFO(method << ": stationarity " << o.stationarity << " (tolerance " << o.stationarity_tolerance
@@ -65,7 +36,7 @@ TEST_CASE("first-order test: vim converges at a static target's optimum, not aft
   CHECK(vim.report.iterations < 3000);
 
   // Capped at one iteration from u = 0: far from the optimum, so the test fails.
-  const planners::FlownPlan capped = FlyForOptimality(
+  const planners::FlownPlan capped = FlyPlanner(
       scenario, "vim",
       {Param("init", "zero"), Param("steps", "50"), Param("method", method),
        Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
@@ -78,10 +49,10 @@ TEST_CASE("first-order test: vim converges at a static target's optimum, not aft
 TEST_CASE("first-order test: a stalled method is not converged", "[vim][optimality]") {
   // The Hamiltonian step's Armijo search finds no ascent long before the optimum (its u* is
   // bang-bang at alpha 1e-4): its own stop fires, the first-order test does not.
-  const sim::Scenario scenario = OptimalityStaticScenario({{88.0, 100.0}});
-  const planners::FlownPlan vim = FlyForOptimality(
-      scenario, "vim",
-      {Param("init", "zero"), Param("steps", "50"), Param("method", "hamiltonian")});
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
+  const planners::FlownPlan vim =
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("steps", "50"), Param("method", "hamiltonian")});
   REQUIRE(vim.report.optimality.has_value());
   INFO("stationarity " << vim.report.optimality->stationarity);
   CHECK(vim.report.optimality->stationarity > vim.report.optimality->stationarity_tolerance);
@@ -95,11 +66,11 @@ TEST_CASE("first-order test: direct, with the separation active", "[direct][opti
   // (FTOL_REACHED) short of a stationary point, and the test says it is not converged; run to
   // a tight tolerance it ends on one (a local optimum: J 0.873 against Ipopt's 0.897, which
   // meets the test too, at 2e-6, but takes 1.5 s).
-  const sim::Scenario scenario = OptimalityStaticScenario({{88.0, 100.0}, {100.0, 111.0}});
+  const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const auto fly = [&](const std::string& tolerance) {
-    return FlyForOptimality(scenario, "direct",
-                            {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp"),
-                             Param("tolerance", tolerance), Param("max_iterations", "5000")});
+    return FlyPlanner(scenario, "direct",
+                      {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp"),
+                       Param("tolerance", tolerance), Param("max_iterations", "5000")});
   };
   const planners::FlownPlan tight = fly("1e-14");
   REQUIRE(tight.report.optimality.has_value());

@@ -12,37 +12,11 @@
 #include "trackcover/sim/scenario_loader.hpp"
 
 using namespace trackcover;
+using planners::testing::FlyPlanner;
 using planners::testing::Param;
+using planners::testing::StaticTargetScenario;
 
 namespace {
-
-// A target that stays put: x1 ~ N(mean, 4 I), speed at most 5 cm/s. P_d(s) peaks at the mean,
-// so the optimum is to fly there as fast as the bounds allow and stay. Starts are within
-// r + 3.5 sigma of the mean: the objective is local, and farther out its gradient is zero.
-sim::Scenario StaticTargetScenario(std::vector<Eigen::Vector2d> starts) {
-  sim::Scenario s = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 20.0);
-  s.name = "static_target";
-  s.seed = 1;
-  for (const Eigen::Vector2d& p : starts) {
-    sim::SensorSpec sensor;
-    sensor.fov_radius = 5.0;
-    sensor.hull_radius = 0.5;
-    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
-    sensor.initial_position = p;
-    s.sensors.push_back(sensor);
-  }
-  return s;
-}
-
-planners::FlownPlan Fly(const sim::Scenario& scenario, const std::string& planner,
-                        std::vector<sim::PlannerParam> params = {}) {
-  sim::Scenario with_planner = scenario;
-  with_planner.planner.name = planner;
-  with_planner.planner.params = std::move(params);
-  const planners::PlanningContext context(with_planner);
-  auto p = planners::BuiltinPlanners().Create(context);
-  return planners::FlyPlan(context, *p, with_planner);
-}
 
 // J of the time-optimal approach to the static target from (88, 100): full speed along +x
 // (12 m at 5 m/s = 2.4 s), then hold. Nothing beats it: P_d peaks at the mean.
@@ -65,9 +39,9 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   // solved on K = 100 first, then refined; and on one level.
   const std::string coarse_steps = GENERATE(as<std::string>{}, "100", "0");
   const planners::FlownPlan vim =
-      Fly(scenario, "vim",
-          {Param("init", "zero"), Param("steps", "200"), Param("max_iterations", "1000"),
-           Param("coarse_steps", coarse_steps)});
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("steps", "200"), Param("max_iterations", "1000"),
+                  Param("coarse_steps", coarse_steps)});
   INFO("coarse_steps " << coarse_steps << ": vim J " << vim.objective << ", time-optimal J "
                        << j_best);
   CHECK(vim.objective >= 0.99 * j_best);
@@ -92,10 +66,10 @@ TEST_CASE("the paper's vim reaches the known optimum of a static target", "[vim]
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
   const double j_best = TimeOptimalJ(scenario);
   const auto fly = [&](const std::string& integrals, const std::string& iterations) {
-    return Fly(scenario, "vim",
-               {Param("init", "zero"), Param("steps", "200"), Param("coarse_steps", "0"),
-                Param("method", "paper"), Param("integrals", integrals),
-                Param("max_iterations", iterations)});
+    return FlyPlanner(scenario, "vim",
+                      {Param("init", "zero"), Param("steps", "200"), Param("coarse_steps", "0"),
+                       Param("method", "paper"), Param("integrals", integrals),
+                       Param("max_iterations", iterations)});
   };
   const planners::FlownPlan vim = fly("running_sums", "1000");
   INFO("paper vim J " << vim.objective << ", time-optimal J " << j_best);
@@ -120,14 +94,14 @@ TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const std::string steps = testing::FullOrSlice<std::string>("100", "25");
   const planners::FlownPlan vim =
-      Fly(scenario, "vim", {Param("init", "zero"), Param("steps", steps)});
+      FlyPlanner(scenario, "vim", {Param("init", "zero"), Param("steps", steps)});
   const planners::FlownPlan direct =
-      Fly(scenario, "direct", {Param("init", "zero"), Param("steps", steps)});
+      FlyPlanner(scenario, "direct", {Param("init", "zero"), Param("steps", steps)});
   // The paper's direct method, SQP (NLopt's SLSQP on the controls): dense, so on K = 10.
-  const planners::FlownPlan sqp = Fly(
+  const planners::FlownPlan sqp = FlyPlanner(
       scenario, "direct", {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp")});
   const planners::FlownPlan vim_10 =
-      Fly(scenario, "vim", {Param("init", "zero"), Param("steps", "10")});
+      FlyPlanner(scenario, "vim", {Param("init", "zero"), Param("steps", "10")});
   INFO("vim " << vim.objective << " direct " << direct.objective << " ("
               << direct.report.solver_status << "); K = 10: vim " << vim_10.objective << ", SLSQP "
               << sqp.objective << " (" << sqp.report.solver_status << ")");
@@ -145,8 +119,8 @@ TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
 TEST_CASE("direct stopped by its time budget says so", "[direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const planners::FlownPlan direct =
-      Fly(scenario, "direct",
-          {Param("init", "zero"), Param("steps", "25"), Param("max_seconds", "1e-3")});
+      FlyPlanner(scenario, "direct",
+                 {Param("init", "zero"), Param("steps", "25"), Param("max_seconds", "1e-3")});
   INFO("status " << direct.report.solver_status);
   CHECK_FALSE(direct.report.converged);
   CHECK(direct.report.solver_status.find("Maximum_CpuTime_Exceeded") != std::string::npos);
@@ -157,7 +131,7 @@ TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[vi
   // stack; with it they stay at least r_i + r_l = 10 m apart at every step.
   const sim::Scenario scenario =
       StaticTargetScenario({{88.0, 100.0}, {112.0, 100.0}, {100.0, 88.0}, {100.0, 112.0}});
-  const planners::FlownPlan vim = Fly(scenario, "vim", {Param("init", "zero")});
+  const planners::FlownPlan vim = FlyPlanner(scenario, "vim", {Param("init", "zero")});
   INFO("max violation " << vim.max_separation_violation << " m^2, planner reports "
                         << vim.report.max_constraint_violation);
   CHECK(vim.max_separation_violation <= 1e-3);
@@ -253,7 +227,7 @@ TEST_CASE("vim from a poor init flies the better of it and its second start", "[
   const std::vector<sim::PlannerParam> quick = {Param("steps", "20")};
   const auto with = [&](std::vector<sim::PlannerParam> extra) {
     extra.insert(extra.end(), quick.begin(), quick.end());
-    return Fly(scenario, "vim", extra);
+    return FlyPlanner(scenario, "vim", extra);
   };
   const planners::FlownPlan zero_alone =
       with({Param("init", "zero"), Param("second_start", "none")});

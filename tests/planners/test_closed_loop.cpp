@@ -261,9 +261,9 @@ TEST_CASE("after a detection the re-planned vim keeps a sensor on the belief's m
   for (const bool closed : {false, true}) {
     auto planner = planners::testing::MakePlanner(
         context, "vim",
-        closed ? std::vector{Param("init", "zero"), Param("loop", "closed"),
-                             Param("replan_period", "100")}
-               : std::vector{Param("init", "zero")});
+        closed ? std::vector{Param("init", "zero"), Param("second_start", "none"),
+                             Param("loop", "closed"), Param("replan_period", "100")}
+               : std::vector{Param("init", "zero"), Param("second_start", "none")});
     std::vector<Eigen::VectorXd> states;
     for (const sim::SensorSpec& sensor : scenario.sensors)
       states.push_back(*sensor.initial_position);

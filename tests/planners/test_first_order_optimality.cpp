@@ -20,10 +20,10 @@ TEST_CASE("first-order test: vim converges at a static target's optimum, not aft
   const std::string method = "adjoint_lbfgs";
   // The merit-change and step tests off (tolerance 1e-12), so only the first-order test or the
   // cap can end the run: it must end on the test, well before the cap.
-  const planners::FlownPlan vim =
-      FlyPlanner(scenario, "vim",
-                 {Param("init", "zero"), Param("steps", "50"), Param("method", method),
-                  Param("tolerance", "1e-12"), Param("max_iterations", "3000")});
+  const planners::FlownPlan vim = FlyPlanner(
+      scenario, "vim",
+      {Param("init", "zero"), Param("second_start", "none"), Param("steps", "50"),
+       Param("method", method), Param("tolerance", "1e-12"), Param("max_iterations", "3000")});
   REQUIRE(vim.report.optimality.has_value());
   const sim::OptimalityReport& o = *vim.report.optimality;
   INFO(method << ": stationarity " << o.stationarity << " (tolerance " << o.stationarity_tolerance
@@ -36,10 +36,11 @@ TEST_CASE("first-order test: vim converges at a static target's optimum, not aft
   CHECK(vim.report.iterations < 3000);
 
   // Capped at one iteration from u = 0: far from the optimum, so the test fails.
-  const planners::FlownPlan capped = FlyPlanner(
-      scenario, "vim",
-      {Param("init", "zero"), Param("steps", "50"), Param("method", method),
-       Param("max_iterations", "1"), Param("round_iterations", "1"), Param("max_rounds", "1")});
+  const planners::FlownPlan capped =
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", "50"),
+                  Param("method", method), Param("max_iterations", "1"),
+                  Param("round_iterations", "1"), Param("max_rounds", "1")});
   REQUIRE(capped.report.optimality.has_value());
   INFO("capped: stationarity " << capped.report.optimality->stationarity);
   CHECK(capped.report.optimality->stationarity > capped.report.optimality->stationarity_tolerance);
@@ -52,7 +53,8 @@ TEST_CASE("first-order test: a stalled method is not converged", "[vim][optimali
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}});
   const planners::FlownPlan vim =
       FlyPlanner(scenario, "vim",
-                 {Param("init", "zero"), Param("steps", "50"), Param("method", "hamiltonian")});
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", "50"),
+                  Param("method", "hamiltonian")});
   REQUIRE(vim.report.optimality.has_value());
   INFO("stationarity " << vim.report.optimality->stationarity);
   CHECK(vim.report.optimality->stationarity > vim.report.optimality->stationarity_tolerance);
@@ -68,9 +70,10 @@ TEST_CASE("first-order test: direct, with the separation active", "[direct][opti
   // meets the test too, at 2e-6, but takes 1.5 s).
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const auto fly = [&](const std::string& tolerance) {
-    return FlyPlanner(scenario, "direct",
-                      {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp"),
-                       Param("tolerance", tolerance), Param("max_iterations", "5000")});
+    return FlyPlanner(
+        scenario, "direct",
+        {Param("init", "zero"), Param("second_start", "none"), Param("steps", "10"),
+         Param("solver", "slsqp"), Param("tolerance", tolerance), Param("max_iterations", "5000")});
   };
   const planners::FlownPlan tight = fly("1e-14");
   REQUIRE(tight.report.optimality.has_value());

@@ -40,8 +40,8 @@ TEST_CASE("vim reaches the known optimum of a static target", "[vim]") {
   const std::string coarse_steps = GENERATE(as<std::string>{}, "100", "0");
   const planners::FlownPlan vim =
       FlyPlanner(scenario, "vim",
-                 {Param("init", "zero"), Param("steps", "200"), Param("max_iterations", "1000"),
-                  Param("coarse_steps", coarse_steps)});
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", "200"),
+                  Param("max_iterations", "1000"), Param("coarse_steps", coarse_steps)});
   INFO("coarse_steps " << coarse_steps << ": vim J " << vim.objective << ", time-optimal J "
                        << j_best);
   CHECK(vim.objective >= 0.99 * j_best);
@@ -67,9 +67,9 @@ TEST_CASE("the paper's vim reaches the known optimum of a static target", "[vim]
   const double j_best = TimeOptimalJ(scenario);
   const auto fly = [&](const std::string& integrals, const std::string& iterations) {
     return FlyPlanner(scenario, "vim",
-                      {Param("init", "zero"), Param("steps", "200"), Param("coarse_steps", "0"),
-                       Param("method", "paper"), Param("integrals", integrals),
-                       Param("max_iterations", iterations)});
+                      {Param("init", "zero"), Param("second_start", "none"), Param("steps", "200"),
+                       Param("coarse_steps", "0"), Param("method", "paper"),
+                       Param("integrals", integrals), Param("max_iterations", iterations)});
   };
   const planners::FlownPlan vim = fly("running_sums", "1000");
   INFO("paper vim J " << vim.objective << ", time-optimal J " << j_best);
@@ -94,14 +94,18 @@ TEST_CASE("vim and direct agree on a small case", "[vim][direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const std::string steps = testing::FullOrSlice<std::string>("100", "25");
   const planners::FlownPlan vim =
-      FlyPlanner(scenario, "vim", {Param("init", "zero"), Param("steps", steps)});
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", steps)});
   const planners::FlownPlan direct =
-      FlyPlanner(scenario, "direct", {Param("init", "zero"), Param("steps", steps)});
+      FlyPlanner(scenario, "direct",
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", steps)});
   // The paper's direct method, SQP (NLopt's SLSQP on the controls): dense, so on K = 10.
-  const planners::FlownPlan sqp = FlyPlanner(
-      scenario, "direct", {Param("init", "zero"), Param("steps", "10"), Param("solver", "slsqp")});
+  const planners::FlownPlan sqp = FlyPlanner(scenario, "direct",
+                                             {Param("init", "zero"), Param("second_start", "none"),
+                                              Param("steps", "10"), Param("solver", "slsqp")});
   const planners::FlownPlan vim_10 =
-      FlyPlanner(scenario, "vim", {Param("init", "zero"), Param("steps", "10")});
+      FlyPlanner(scenario, "vim",
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", "10")});
   INFO("vim " << vim.objective << " direct " << direct.objective << " ("
               << direct.report.solver_status << "); K = 10: vim " << vim_10.objective << ", SLSQP "
               << sqp.objective << " (" << sqp.report.solver_status << ")");
@@ -120,7 +124,8 @@ TEST_CASE("direct stopped by its time budget says so", "[direct]") {
   const sim::Scenario scenario = StaticTargetScenario({{88.0, 100.0}, {100.0, 111.0}});
   const planners::FlownPlan direct =
       FlyPlanner(scenario, "direct",
-                 {Param("init", "zero"), Param("steps", "25"), Param("max_seconds", "1e-3")});
+                 {Param("init", "zero"), Param("second_start", "none"), Param("steps", "25"),
+                  Param("max_seconds", "1e-3")});
   INFO("status " << direct.report.solver_status);
   CHECK_FALSE(direct.report.converged);
   CHECK(direct.report.solver_status.find("Maximum_CpuTime_Exceeded") != std::string::npos);
@@ -131,7 +136,8 @@ TEST_CASE("vim keeps the FoVs apart when every sensor wants the same spot", "[vi
   // stack; with it they stay at least r_i + r_l = 10 m apart at every step.
   const sim::Scenario scenario =
       StaticTargetScenario({{88.0, 100.0}, {112.0, 100.0}, {100.0, 88.0}, {100.0, 112.0}});
-  const planners::FlownPlan vim = FlyPlanner(scenario, "vim", {Param("init", "zero")});
+  const planners::FlownPlan vim =
+      FlyPlanner(scenario, "vim", {Param("init", "zero"), Param("second_start", "none")});
   INFO("max violation " << vim.max_separation_violation << " m^2, planner reports "
                         << vim.report.max_constraint_violation);
   CHECK(vim.max_separation_violation <= 1e-3);

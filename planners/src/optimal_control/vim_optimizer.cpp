@@ -201,11 +201,15 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
   for (auto& row : u) {
     for (Eigen::Vector2d& v : row) v = v.cwiseMax(-1.0).cwiseMin(1.0);
   }
-  const auto record_point = [&](const ProblemValue& at) {
-    Record(result, at, 0.0, MeasureFirstOrderOptimality(problem, u, multipliers).stationarity);
+  // Phi at a round's start, its gradient giving the history's stationarity (u is in the box, so
+  // this is MeasureFirstOrderOptimality's, without its separation pass).
+  ControlPlan point_gradient;
+  const auto evaluate_point = [&] {
+    const ProblemValue at = problem.Evaluate(u, multipliers, &point_gradient);
+    Record(result, at, 0.0, problem.NumSteps() * ProjectedGradientNorm(u, point_gradient));
+    return at;
   };
-  ProblemValue value = problem.Evaluate(u, multipliers);
-  record_point(value);
+  ProblemValue value = evaluate_point();
   double previous_violation = -1.0;
   for (int round = 0; round < settings.max_rounds; ++round) {
     result.round_starts.push_back(static_cast<int>(result.merit_history.size()) - 1);
@@ -240,8 +244,7 @@ VimResult RunVimOnce(const ControlProblem& problem, ControlPlan initial,
     }
     previous_violation = value.max_violation;
     problem.UpdateMultipliers(u, multipliers);
-    value = problem.Evaluate(u, multipliers);
-    record_point(value);
+    value = evaluate_point();
   }
   // The test at the end, at the multipliers the plan was last optimised or updated with.
   result.optimality = MeasureFirstOrderOptimality(problem, u, multipliers);

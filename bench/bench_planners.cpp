@@ -25,7 +25,10 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
   context.UniformTimeCoverage(steps);  // precomputation outside the timing
   context.WorldStepCoverage();
   sim::Scenario condition = eval::ConditionScenario(base, name, 1);
-  condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
+  // greedy places on the world's steps: the K of its row is vim's, for the table.
+  if (name != "greedy") {
+    condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
+  }
   // Ipopt gets 2 minutes in all; stopped, its J is that of its last iterate.
   if (name == "direct") condition.planner.params.push_back({"max_seconds", "120", {"bench", 0, 0}});
   if (vim_threads > 1) {
@@ -37,7 +40,9 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
     auto planner =
         entry.make(context, planners::ValidateParams(name, entry.params, condition.planner.params));
     const planners::FlownPlan flown = planners::FlyPlan(context, *planner, condition);
-    state.SetIterationTime(flown.report.plan_seconds);
+    // A planner without its own account (greedy) is timed by its whole Setup.
+    state.SetIterationTime(flown.report.plan_seconds > 0.0 ? flown.report.plan_seconds
+                                                           : flown.plan_seconds);
     state.counters["J"] = flown.objective;
     state.counters["iterations"] = flown.report.iterations;
     state.counters["violation_m2"] = flown.report.max_constraint_violation;
@@ -55,6 +60,10 @@ void BM_Vim(benchmark::State& state) {
 // Every evaluation split over two threads (VimSettings::threads): the same plans as BM_Vim.
 void BM_VimTwoThreads(benchmark::State& state) {
   RunPlanner(state, "vim", 2);
+}
+// The baseline vim must beat at scale (issue 21: J at least 1.2x greedy's), on the same starts.
+void BM_Greedy(benchmark::State& state) {
+  RunPlanner(state, "greedy");
 }
 void BM_Direct(benchmark::State& state) {
   RunPlanner(state, "direct");
@@ -81,6 +90,14 @@ BENCHMARK(BM_VimTwoThreads)
     ->Args({50, 100})
     ->Args({200, 100})
     ->Args({1000, 100})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+BENCHMARK(BM_Greedy)
+    ->Args({200, 100})
+    ->Args({1000, 100})
+    ->Args({5000, 100})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);

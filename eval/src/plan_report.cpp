@@ -25,7 +25,10 @@ std::string PlanJson(const sim::Scenario& scenario, const planners::FlownPlan& f
       .Add("K", scenario.NumSteps())
       .Add("objective", flown.objective)
       .Add("iterations", flown.report.iterations)
-      .Add("converged", flown.report.converged)
+      // null where the planner has no optimality test (the baselines): nothing to pass.
+      .AddRaw("converged", !flown.report.optimality ? "null"
+                           : flown.report.converged ? "true"
+                                                    : "false")
       .Add("solver_status", flown.report.solver_status)
       .Add("fallback", flown.report.fallback)
       .Add("start", flown.report.start)

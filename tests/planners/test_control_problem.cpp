@@ -176,8 +176,12 @@ TEST_CASE("the pair search finds every pair a brute-force search finds", "[contr
   }
   const planners::PlanningContext context(scenario);
   const int steps = 8;
-  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
-                                         steps, 0.0, 5);
+  planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0, steps, 0.0,
+                                   5);
+  // The x sweep (below ControlProblem::kCellSearchSensors), then the cells.
+  const bool cells = GENERATE(false, true);
+  if (cells) problem.SetCellSearchSensors(1);
+  INFO((cells ? "cells" : "x sweep"));
   planners::ControlPlan u(steps, std::vector<Eigen::Vector2d>(scenario.sensors.size()));
   for (auto& row : u) {
     for (Eigen::Vector2d& v : row) v = {control(rng), control(rng)};

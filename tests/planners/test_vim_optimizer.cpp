@@ -144,6 +144,34 @@ TEST_CASE("vim plans the same bits on one thread and on two", "[vim]") {
   CHECK(two.value.merit == one.value.merit);
 }
 
+TEST_CASE("without coverage first, vim runs only the restart's run, to the same plan", "[vim]") {
+  // Four sensors 12 m around a still target stack on its mean under coverage first, and the
+  // restart (sensors apart at restart_rho) is the run kept. With coverage_first off (the vim
+  // planner's rule from kKeepApartSensors sensors on) that run is the only one: the same plan
+  // and value, without the first run's iterations.
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 10.0);
+  planners::testing::AddSensors(scenario,
+                                {Eigen::Vector2d(88, 100), Eigen::Vector2d(112, 100),
+                                 Eigen::Vector2d(100, 88), Eigen::Vector2d(100, 112)},
+                                5.0, 5.0);
+  const int steps = scenario.NumSteps();
+  const planners::PlanningContext context(scenario);
+  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
+                                         steps, 1e-4, 1);
+  const planners::ControlPlan zero(steps, std::vector<Eigen::Vector2d>(4, Eigen::Vector2d::Zero()));
+  planners::VimSettings settings;
+  settings.coarse_steps = steps / 2;  // both levels
+  const planners::VimResult both = planners::RunVim(problem, zero, settings);
+  settings.coverage_first = false;
+  const planners::VimResult apart = planners::RunVim(problem, zero, settings);
+  REQUIRE(both.restarted);
+  CHECK_FALSE(apart.restarted);
+  CHECK(apart.controls == both.controls);
+  CHECK(apart.value.merit == both.value.merit);
+  CHECK(apart.iterations < both.iterations);
+  CHECK(apart.value.max_violation <= settings.max_violation);
+}
+
 TEST_CASE("sensors stacked past J = 1 raise the weight, or end a run that can restart", "[vim]") {
   // Four sensors 8 m around a still target's mean, its mass within a FoV, apart at the start.
   // At a weight too small to keep them apart they crowd onto the mean, each P_d near 1, until J

@@ -25,6 +25,7 @@ def test_plan_equals_the_cli(fig5, cli, source, tmp_path):
                 "flown_separation_violation_once_apart_m2", "flown_pairs_never_apart",
                 "contact_events", "objective_history"):
         assert r.report[key] == ref[key], key
+    assert ref["converged"] is None  # greedy has no optimality test to pass
     with open(tmp_path / "p" / "trajectories.csv") as f:
         rows = list(csv.DictReader(f))
     last = [row for row in rows if int(row["step"]) == K]

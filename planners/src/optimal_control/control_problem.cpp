@@ -119,15 +119,29 @@ void ControlProblem::BuildRamps() {
   // its centre, meets with every vehicle at half its reach.
   const double fine_dt = dt_ / substeps_;
   const int rows = steps_ * substeps_;
-  std::vector<std::vector<double>> reach(n_);  // per vehicle and row, filled as far as needed
+  // Per model and row, filled as far as needed: a matrix exponential and an SVD per entry, so
+  // vehicles of one model (usually all of them) share a table.
+  std::vector<int> model_of(n_);
+  std::vector<int> models;  // a vehicle of each model
+  for (int i = 0; i < n_; ++i) {
+    const auto same = std::find_if(models.begin(), models.end(), [&](int j) {
+      const sim::VehicleDynamics& x = dynamics_[j];
+      const sim::VehicleDynamics& y = dynamics_[i];
+      return x.a.rows() == y.a.rows() && x.b.cols() == y.b.cols() && x.a == y.a && x.b == y.b;
+    });
+    model_of[i] = static_cast<int>(same - models.begin());
+    if (same == models.end()) models.push_back(i);
+  }
+  std::vector<std::vector<double>> reach(models.size());
   auto reach_at = [&](int i, int m) {
-    while (static_cast<int>(reach[i].size()) <= m) {
-      const double t = (static_cast<double>(reach[i].size()) + 1) * fine_dt;
-      const sim::DiscreteDynamics d = sim::Discretize(dynamics_[i], t);
-      reach[i].push_back(
+    std::vector<double>& table = reach[model_of[i]];
+    while (static_cast<int>(table.size()) <= m) {
+      const double t = (static_cast<double>(table.size()) + 1) * fine_dt;
+      const sim::DiscreteDynamics d = sim::Discretize(dynamics_[models[model_of[i]]], t);
+      table.push_back(
           Eigen::JacobiSVD<Eigen::MatrixXd>(d.bd.topRows(2)).singularValues().minCoeff());
     }
-    return reach[i][m];
+    return table[m];
   };
   std::vector<std::pair<int, int>> close;
   for (int i = 0; i < n_; ++i) {
@@ -145,18 +159,25 @@ void ControlProblem::BuildRamps() {
   for (const auto& [i, l] : close) parent[root(i)] = root(l);
   std::vector<int> cluster_size(n_, 0);
   for (int i = 0; i < n_; ++i) ++cluster_size[root(i)];
+  // `close` runs in (i, l) order, so each vehicle's ramps come together.
+  ramps_first_.assign(static_cast<std::size_t>(n_) + 1, 0);
   for (const auto& [i, l] : close) {
     const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
     const double full = radii_[i] + radii_[l];
     const double rate = 0.5 / std::max(1, cluster_size[root(i)] - 1);
-    std::vector<double>& ramp = ramps_[static_cast<std::uint64_t>(i) * n_ + l];
+    Ramp ramp{l, static_cast<int>(ramp_values_.size()), 0};
     for (int m = 0; m < rows; ++m) {
       const double required = start + rate * (reach_at(i, m) + reach_at(l, m));
       if (required >= full) break;
-      ramp.push_back(required);
+      ramp_values_.push_back(required);
+      ++ramp.rows;
     }
-    ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp.size()));
+    if (ramp.rows == 0) continue;
+    ramps_.push_back(ramp);
+    ++ramps_first_[i + 1];
+    ramp_rows_ = std::max(ramp_rows_, ramp.rows);
   }
+  std::partial_sum(ramps_first_.begin(), ramps_first_.end(), ramps_first_.begin());
 }
 
 bool ControlProblem::CanCoarsen(int factor) const {
@@ -183,9 +204,11 @@ ControlProblem ControlProblem::Coarsened(int factor) const {
 double ControlProblem::Required(int m, int i, int l) const {
   const double full = radii_[i] + radii_[l];
   if (m >= ramp_rows_) return full;
-  const auto it = ramps_.find(static_cast<std::uint64_t>(i) * n_ + l);
-  if (it == ramps_.end() || m >= static_cast<int>(it->second.size())) return full;
-  return it->second[m];
+  for (int r = ramps_first_[i]; r < ramps_first_[i + 1]; ++r) {
+    const Ramp& ramp = ramps_[r];
+    if (ramp.partner == l) return m < ramp.rows ? ramp_values_[ramp.first + m] : full;
+  }
+  return full;
 }
 
 namespace {
@@ -328,8 +351,79 @@ sim::NetworkPositions ControlProblem::FineRollout(const ControlPlan& u) const {
 }
 
 template <typename F>
+void ControlProblem::CellPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
+                               F&& f) const {
+  const double reach_max = 2.0 * max_radius_ + slack;
+  const double reach2 = reach_max * reach_max;
+  double x_low = row[0].x(), x_high = x_low, y_low = row[0].y(), y_high = y_low;
+  for (int a = 1; a < n_; ++a) {
+    x_low = std::min(x_low, row[a].x());
+    x_high = std::max(x_high, row[a].x());
+    y_low = std::min(y_low, row[a].y());
+    y_high = std::max(y_high, row[a].y());
+  }
+  // Cells wider than the reach still hold every partner in the 3 x 3 around a sensor: wider
+  // ones where the sensors spread so far that cells would outnumber them many times over.
+  const double extent_x = x_high - x_low, extent_y = y_high - y_low;
+  const double side = std::max({reach_max, std::sqrt(extent_x * extent_y / (4.0 * n_)),
+                                std::max(extent_x, extent_y) / (4.0 * n_)});
+  const int nx = static_cast<int>(extent_x / side) + 1;
+  const int ny = static_cast<int>(extent_y / side) + 1;
+  sweep.cell_first.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  sweep.cell_of.resize(n_);
+  for (int a = 0; a < n_; ++a) {
+    const int cx = std::min(nx - 1, static_cast<int>((row[a].x() - x_low) / side));
+    const int cy = std::min(ny - 1, static_cast<int>((row[a].y() - y_low) / side));
+    sweep.cell_of[a] = cy * nx + cx;
+    ++sweep.cell_first[sweep.cell_of[a] + 1];
+  }
+  std::partial_sum(sweep.cell_first.begin(), sweep.cell_first.end(), sweep.cell_first.begin());
+  sweep.cell_fill.assign(sweep.cell_first.begin(), sweep.cell_first.end() - 1);
+  sweep.members.resize(n_);
+  for (int a = 0; a < n_; ++a) sweep.members[sweep.cell_fill[sweep.cell_of[a]]++] = a;
+  const auto visit = [&](int a, int b) {
+    const double d2 = (row[b] - row[a]).squaredNorm();
+    if (d2 >= reach2) return;
+    const int i = std::min(a, b);
+    const int l = std::max(a, b);
+    const double full = radii_[i] + radii_[l] + slack;
+    if (d2 >= full * full) return;
+    const double required = Required(m, i, l);
+    if (d2 >= (required + slack) * (required + slack)) return;
+    f(i, l, d2, required);
+  };
+  // Cell by cell, each sensor with the later ones of its cell and every one of the four cells
+  // after it (right; below left, below, below right): each pair once.
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const int cell = cy * nx + cx;
+      const int first = sweep.cell_first[cell], last = sweep.cell_first[cell + 1];
+      for (int p = first; p < last; ++p) {
+        const int a = sweep.members[p];
+        for (int q = p + 1; q < last; ++q) visit(a, sweep.members[q]);
+        if (cx + 1 < nx) {
+          for (int q = sweep.cell_first[cell + 1]; q < sweep.cell_first[cell + 2]; ++q) {
+            visit(a, sweep.members[q]);
+          }
+        }
+        if (cy + 1 < ny) {
+          const int below = cell + nx;
+          const int from = sweep.cell_first[cx > 0 ? below - 1 : below];
+          const int to = sweep.cell_first[(cx + 1 < nx ? below + 1 : below) + 1];
+          for (int q = from; q < to; ++q) visit(a, sweep.members[q]);
+        }
+      }
+    }
+  }
+}
+
+template <typename F>
 void ControlProblem::ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep,
                                   F&& f) const {
+  if (n_ >= cell_search_sensors_) {
+    CellPairs(m, row, slack, sweep, f);
+    return;
+  }
   // Sweep over x: only pairs whose x-distance is below the largest reach can interact.
   // The order of the previous row is nearly right for the next (vehicles move little per
   // step), so insertion sort is about linear; the order is a strict total one, so the result

@@ -106,6 +106,12 @@ class ControlProblem {
   // max c_il (m^2, clipped at 0) over the separation times of the plan u, against the
   // distance imposed there (r_i + r_l, or less while a pair that starts too close parts).
   double MaxViolation(const ControlPlan& u) const;
+  // From this many sensors on the near pairs of a separation time are found in square cells as
+  // wide as the reach, O(n) a row, where the x sweep's window holds a share of all sensors,
+  // O(n^2) a row in a region of fixed size: a vim plan of n = 1000 1.28x faster, of n = 200 no
+  // faster (docs/benchmarks.md). Below it every sum adds in the sweep's order, as before.
+  static constexpr int kCellSearchSensors = 400;
+  void SetCellSearchSensors(int sensors) { cell_search_sensors_ = sensors; }  // tests
   // The distance pair (i, l), i < l, must keep at separation-time row m.
   double Required(int m, int i, int l) const;
 
@@ -149,16 +155,22 @@ class ControlProblem {
                  int separation_substeps);
   // Scratch of the x-sweep: the sensors in x order, carried from one separation time to the
   // next, their coordinates in that order, and a list of partners.
+  // ... and of the cell search: each row's sensors by cell, cell by cell.
   struct Sweep {
     std::vector<int> order;
     std::vector<double> x, y;
     std::vector<int> close;  // one sensor's partners within reach, in sweep order
+    std::vector<int> cell_of, cell_first, cell_fill, members;
   };
   // Calls f(i, l, d2, required) for every pair whose FoVs are within `slack` metres of
   // touching at separation-time row m: d2 the sensors' squared distance, required what
-  // Required(m, i, l) returns. `sweep` carries the x order from one row to the next.
+  // Required(m, i, l) returns. Below cell_search_sensors_ sensors by a sweep in x (`sweep`
+  // carries the x order from one row to the next), from there on by CellPairs: the same pairs,
+  // in another order (so other last bits of the sums over them).
   template <typename F>
   void ForNearPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
+  template <typename F>
+  void CellPairs(int m, const Eigen::Vector2d* row, double slack, Sweep& sweep, F&& f) const;
   // The coverage field's time index of t_{k+1}: this problem's grid coarsens the field's by
   // stride_.
   int FieldTime(int k) const { return (first_step_ + k + 1) * stride_ - 1; }
@@ -186,9 +198,20 @@ class ControlProblem {
   std::vector<sim::VehicleDynamics> dynamics_;
   std::vector<sim::DiscreteDynamics> discrete_;
   std::vector<std::vector<sim::DiscreteDynamics>> partial_;  // [i][j]: over (j + 1) / h of a step
-  // Required distance per row while a pair that starts too close parts; key i * n + l.
-  std::unordered_map<std::uint64_t, std::vector<double>> ramps_;
+  // Required distance per row while a pair (i, partner > i) that starts too close parts:
+  // ramp_values_[first, first + rows). Vehicle i's ramps are ramps_[ramps_first_[i],
+  // ramps_first_[i + 1]), a few at most, so Required scans them (a hash look-up per near pair
+  // was 13% of an evaluation at n = 5000).
+  struct Ramp {
+    int partner;
+    int first;
+    int rows;
+  };
+  std::vector<int> ramps_first_;
+  std::vector<Ramp> ramps_;
+  std::vector<double> ramp_values_;
   int ramp_rows_ = 0;  // the longest ramp: every pair keeps r_i + r_l from this row on
+  int cell_search_sensors_ = kCellSearchSensors;
   std::vector<const sim::CoverageField*> fields_;  // per sensor, owned by the context or by:
   std::vector<std::shared_ptr<const sim::CoverageField>> owned_fields_;
   // Evaluate's buffers, kept between calls: they exceed glibc's mmap threshold, so fresh ones

@@ -307,6 +307,11 @@ VimSettings Continuing(const VimSettings& settings, int iterations) {
 // RunVimOnce, and the restart described at VimSettings::restart_rho, on one time grid.
 VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
                          const VimSettings& settings) {
+  if (!settings.coverage_first) {
+    VimSettings apart = settings;
+    apart.initial_rho = settings.restart_rho;
+    return RunVimOnce(problem, std::move(initial), apart);
+  }
   const ProblemValue start = problem.Evaluate(initial, SeparationMultipliers{});
   VimResult result = RunVimOnce(
       problem, initial, settings,

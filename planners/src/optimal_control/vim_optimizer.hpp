@@ -65,6 +65,11 @@ struct VimSettings {
   // part them, can throw them far from the mass (four sensors around a still target end at J
   // 0.002 against the first round's 3.6; the restart keeps 0.90).
   double restart_loss = 0.5;
+  // false: the first run is that restart's, sensors apart from the first iteration at
+  // restart_rho, and there is no other (restart_rho must be > 0). From kKeepApartSensors
+  // sensors on the coverage-first run stacks them and the restart is the run kept, so the vim
+  // planner skips it there (`first_run=auto`; docs/vim.md, "Rules for large networks").
+  bool coverage_first = true;
   double margin = 0.01;  // m kept beyond r_i + r_l, so a finite weight reaches c_il <= 0
   // Coarse to fine: when K is a multiple of coarse_steps above it, RunVim first solves the
   // problem with each control held K / coarse_steps intervals (ControlProblem::Coarsened: P_d at

@@ -77,6 +77,7 @@ BeliefReplan VimBeliefReplan(const ParamValues& values) {
   settings.round_iterations = std::min(settings.round_iterations, kReplanRoundIterations);
   settings.max_rounds = std::min(settings.max_rounds, kReplanRounds);
   settings.restart_rho = 0.0;
+  settings.coverage_first = true;
   BeliefReplan replan;
   replan.cell = values.Double("predictive_cell");
   replan.hold = values.Int("replan_hold");
@@ -166,6 +167,16 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           {},
                           "weight of the restart with the sensors apart when the first run ends "
                           "below its start or unseparated (0: never restart)"});
+  entry.params.push_back({"first_run",
+                          ParamType::kChoice,
+                          "auto",
+                          std::nullopt,
+                          std::nullopt,
+                          {"auto", "coverage", "apart"},
+                          "coverage first at initial_rho, with the restart when it fails, or "
+                          "only the restart's run, sensors apart at restart_rho from the first "
+                          "iteration; auto: apart from 100 sensors on, where coverage first "
+                          "stacks them"});
   entry.params.push_back({"tolerance",
                           ParamType::kDouble,
                           "1e-6",
@@ -241,12 +252,20 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           "round (warm-started: it starts near its optimum)"});
   entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(scenario, values);
+    if (values.Choice("first_run") == "apart" && values.Double("restart_rho") == 0.0) {
+      throw sim::ScenarioError(ParamLocation(scenario, "first_run"), "planner.params.first_run",
+                               "first_run = apart runs at restart_rho, which is 0");
+    }
   };
   entry.needs = OptimalControlNeeds;
   entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(context.scenario(), values);
     VimSettings settings = ReadVimSettings(values);
-    settings.end_stacked_rounds = context.scenario().NumSensors() >= kKeepApartSensors;
+    const bool large = context.scenario().NumSensors() >= kKeepApartSensors;
+    settings.end_stacked_rounds = large;
+    const std::string first_run = values.Choice("first_run");
+    settings.coverage_first =
+        first_run == "coverage" || (first_run == "auto" && (!large || settings.restart_rho == 0.0));
     if (context.WantsProgress()) {
       settings.progress = [&context](const VimProgress& p) {
         context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});

@@ -43,7 +43,7 @@ struct OptimalityReport {
 // What a planner says about its own planning, for plan.json and benchmark logs.
 struct PlanReport {
   int iterations = 0;
-  bool converged = true;                  // reactive planners have nothing to converge
+  bool converged = false;  // an optimality test passed (optimising planners: `optimality`)
   double max_constraint_violation = 0.0;  // max (r_i + r_l)^2 - ||s_i - s_l||^2 in its plan, m^2
   // Per accepted iteration, where it iterates (vim: Phi = J - control cost - separation
   // penalty, which never falls within an augmented-Lagrangian round; greedy: J per site):

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
+#include <utility>
 
 #include "control_problem_support.hpp"
 #include "optimal_control/box_quasi_newton.hpp"
@@ -17,6 +18,40 @@
 using namespace trackcover;
 using planners::testing::HuddleScenario;
 using planners::testing::InitialStates;
+
+namespace {
+
+// Four sensors of r = 5 m, `distance` m east, west, north and south of the mean (100, 100) m
+// of a target that barely moves (at most 0.05 m/s; variance `variance` m^2), over `horizon` s.
+sim::Scenario FourAroundStillTarget(double variance, double horizon, double distance,
+                                    double speed) {
+  sim::Scenario scenario =
+      planners::testing::StillTargetScenario({100.0, 100.0}, variance, 0.05, horizon);
+  planners::testing::AddSensors(
+      scenario,
+      {Eigen::Vector2d(100 + distance, 100), Eigen::Vector2d(100 - distance, 100),
+       Eigen::Vector2d(100, 100 + distance), Eigen::Vector2d(100, 100 - distance)},
+      5.0, speed);
+  return scenario;
+}
+
+// The control problem of `scenario` on its own world steps (alpha 1e-4, separation at each),
+// and the plan that holds every sensor still.
+struct WorldStepProblem {
+  explicit WorldStepProblem(sim::Scenario s)
+      : scenario(std::move(s)),
+        steps(scenario.NumSteps()),
+        context(scenario),
+        problem(context, scenario, InitialStates(scenario), steps, 0, steps, 1e-4, 1),
+        zero(steps, std::vector<Eigen::Vector2d>(scenario.NumSensors(), Eigen::Vector2d::Zero())) {}
+  sim::Scenario scenario;
+  int steps;
+  planners::PlanningContext context;
+  planners::ControlProblem problem;
+  planners::ControlPlan zero;
+};
+
+}  // namespace
 
 TEST_CASE("the box quasi-Newton solver meets the optimality conditions of a convex problem",
           "[control]") {
@@ -149,21 +184,12 @@ TEST_CASE("without coverage first, vim runs only the restart's run, to the same 
   // restart (sensors apart at restart_rho) is the run kept. With coverage_first off (the vim
   // planner's rule from kKeepApartSensors sensors on) that run is the only one: the same plan
   // and value, without the first run's iterations.
-  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 4.0, 0.05, 10.0);
-  planners::testing::AddSensors(scenario,
-                                {Eigen::Vector2d(88, 100), Eigen::Vector2d(112, 100),
-                                 Eigen::Vector2d(100, 88), Eigen::Vector2d(100, 112)},
-                                5.0, 5.0);
-  const int steps = scenario.NumSteps();
-  const planners::PlanningContext context(scenario);
-  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
-                                         steps, 1e-4, 1);
-  const planners::ControlPlan zero(steps, std::vector<Eigen::Vector2d>(4, Eigen::Vector2d::Zero()));
+  const WorldStepProblem four(FourAroundStillTarget(4.0, 10.0, 12.0, 5.0));
   planners::VimSettings settings;
-  settings.coarse_steps = steps / 2;  // both levels
-  const planners::VimResult both = planners::RunVim(problem, zero, settings);
+  settings.coarse_steps = four.steps / 2;  // both levels
+  const planners::VimResult both = planners::RunVim(four.problem, four.zero, settings);
   settings.coverage_first = false;
-  const planners::VimResult apart = planners::RunVim(problem, zero, settings);
+  const planners::VimResult apart = planners::RunVim(four.problem, four.zero, settings);
   REQUIRE(both.restarted);
   CHECK_FALSE(apart.restarted);
   CHECK(apart.controls == both.controls);
@@ -178,16 +204,9 @@ TEST_CASE("sensors stacked past J = 1 raise the weight, or end a run that can re
   // passes 1, which FoVs that do not overlap cannot hold. The round ends there: a run with a
   // restart to go to ends with it; one without raises the weight until the sensors part, and
   // ends at J <= 1.
-  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 1.0, 0.05, 2.0);
-  planners::testing::AddSensors(scenario,
-                                {Eigen::Vector2d(108, 100), Eigen::Vector2d(92, 100),
-                                 Eigen::Vector2d(100, 108), Eigen::Vector2d(100, 92)},
-                                5.0, 8.0);
-  const int steps = scenario.NumSteps();
-  const planners::PlanningContext context(scenario);
-  const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
-                                         steps, 1e-4, 1);
-  const planners::ControlPlan zero(steps, std::vector<Eigen::Vector2d>(4, Eigen::Vector2d::Zero()));
+  const WorldStepProblem four(FourAroundStillTarget(1.0, 2.0, 8.0, 8.0));
+  const planners::ControlProblem& problem = four.problem;
+  const planners::ControlPlan& zero = four.zero;
   REQUIRE(problem.MaxViolation(zero) == 0.0);
   REQUIRE(problem.Evaluate(zero, planners::SeparationMultipliers{}).coverage < 1.0);
   planners::VimSettings settings;

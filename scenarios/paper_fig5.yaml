@@ -54,6 +54,6 @@ sensors:
     # Section V: results are averaged over initial conditions drawn uniformly in the region.
     initial_positions: uniform
 planner:
-  # What a command flies without --planner: grid, one of the paper's baselines [25], plans in
-  # milliseconds; `--planner vim` flies the paper's planner (the main job names its planners).
+  # What a command flies when it names no --planner. Grid, one of the paper's baselines
+  # [25], plans in milliseconds; `--planner vim` flies the paper's planner.
   name: grid

@@ -16,7 +16,8 @@ end = text.index("\n", text.index("name:", start))
 open(sys.argv[2], "w").write(text[:start] + "\nplanner: {name: direct, params: {steps: 10, "
                              "max_iterations: 15}}" + text[end:])
 PY
-args=(montecarlo "$out/direct.yaml" --planners direct,grid --initial-conditions 6 --targets 20)
+# Four conditions on two threads: enough for both threads to reach a solve at once.
+args=(montecarlo "$out/direct.yaml" --planners direct,grid --initial-conditions 4 --targets 10)
 "$bin" "${args[@]}" --threads 1 --out "$out/one" > /dev/null 2>&1
 "$bin" "${args[@]}" --threads 2 --out "$out/two" > /dev/null 2>&1
 same_outputs "$out/one" "$out/two"

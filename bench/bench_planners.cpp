@@ -5,6 +5,7 @@
 // largest violation (m^2). Run: build/bin/bench_planners (README, "VIM and the direct method").
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 
 #include "paper_scenario.hpp"
@@ -24,9 +25,12 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
   const planners::PlanningContext context(base);
   context.UniformTimeCoverage(steps);  // precomputation outside the timing
   context.WorldStepCoverage();
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::PlannerEntry& entry = *registry.Find(name);
   sim::Scenario condition = eval::ConditionScenario(base, name, 1);
-  // greedy places on the world's steps: the K of its row is vim's, for the table.
-  if (name != "greedy") {
+  // A planner without a time grid of its own (greedy) places on the world's steps.
+  if (std::any_of(entry.params.begin(), entry.params.end(),
+                  [](const auto& param) { return param.name == "steps"; })) {
     condition.planner.params.push_back({"steps", std::to_string(steps), {"bench", 0, 0}});
   }
   // Ipopt gets 2 minutes in all; stopped, its J is that of its last iterate.
@@ -34,8 +38,6 @@ void RunPlanner(benchmark::State& state, const std::string& name, int vim_thread
   if (vim_threads > 1) {
     condition.planner.params.push_back({"threads", std::to_string(vim_threads), {"bench", 0, 0}});
   }
-  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
-  const planners::PlannerEntry& entry = *registry.Find(name);
   for (auto _ : state) {
     auto planner =
         entry.make(context, planners::ValidateParams(name, entry.params, condition.planner.params));

@@ -307,7 +307,7 @@ VimSettings Continuing(const VimSettings& settings, int iterations) {
 // RunVimOnce, and the restart described at VimSettings::restart_rho, on one time grid.
 VimResult RunVimOneLevel(const ControlProblem& problem, ControlPlan initial,
                          const VimSettings& settings) {
-  if (!settings.coverage_first) {
+  if (!settings.coverage_first && settings.restart_rho > 0.0) {
     VimSettings apart = settings;
     apart.initial_rho = settings.restart_rho;
     return RunVimOnce(problem, std::move(initial), apart);

@@ -66,7 +66,8 @@ struct VimSettings {
   // 0.002 against the first round's 3.6; the restart keeps 0.90).
   double restart_loss = 0.5;
   // false: the first run is that restart's, sensors apart from the first iteration at
-  // restart_rho, and there is no other (restart_rho must be > 0). From kKeepApartSensors
+  // restart_rho, and there is no other (with restart_rho 0 there is no such run, and coverage
+  // first runs alone, as with true). From kKeepApartSensors
   // sensors on the coverage-first run stacks them and the restart is the run kept, so the vim
   // planner skips it there (`first_run=auto`; docs/vim.md, "Rules for large networks").
   bool coverage_first = true;

@@ -77,7 +77,6 @@ BeliefReplan VimBeliefReplan(const ParamValues& values) {
   settings.round_iterations = std::min(settings.round_iterations, kReplanRoundIterations);
   settings.max_rounds = std::min(settings.max_rounds, kReplanRounds);
   settings.restart_rho = 0.0;
-  settings.coverage_first = true;
   BeliefReplan replan;
   replan.cell = values.Double("predictive_cell");
   replan.hold = values.Int("replan_hold");
@@ -264,8 +263,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
     const bool large = context.scenario().NumSensors() >= kKeepApartSensors;
     settings.end_stacked_rounds = large;
     const std::string first_run = values.Choice("first_run");
-    settings.coverage_first =
-        first_run == "coverage" || (first_run == "auto" && (!large || settings.restart_rho == 0.0));
+    settings.coverage_first = first_run == "coverage" || (first_run == "auto" && !large);
     if (context.WantsProgress()) {
       settings.progress = [&context](const VimProgress& p) {
         context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});

@@ -16,8 +16,9 @@ end = text.index("\n", text.index("name:", start))
 open(sys.argv[2], "w").write(text[:start] + "\nplanner: {name: direct, params: {steps: 10, "
                              "max_iterations: 15}}" + text[end:])
 PY
-# Four conditions on two threads: enough for both threads to reach a solve at once.
-args=(montecarlo "$out/direct.yaml" --planners direct,grid --initial-conditions 4 --targets 10)
+# Two conditions on two threads: a worker per condition (ConditionPool), each planning direct
+# first, so both reach a solve at once.
+args=(montecarlo "$out/direct.yaml" --planners direct,grid --initial-conditions 2 --targets 5)
 "$bin" "${args[@]}" --threads 1 --out "$out/one" > /dev/null 2>&1
 "$bin" "${args[@]}" --threads 2 --out "$out/two" > /dev/null 2>&1
 same_outputs "$out/one" "$out/two"

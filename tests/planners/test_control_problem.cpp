@@ -301,7 +301,8 @@ TEST_CASE("sensors that start too close in a cluster part at a shared rate", "[c
   const planners::ControlProblem problem(context, scenario, InitialStates(scenario), steps, 0,
                                          steps, 1e-3, 1);
   // Single integrator at 4 m/s: a vehicle surely covers 4 t; the pair must be 4 + 4 t apart.
-  for (const int m : {0, 3, 6}) {
+  // Row 15 (t = 1.6 s): the lone pair's ramp has ended, the chain's have not.
+  for (const int m : {0, 3, 6, 15}) {
     const double t = (m + 1) * scenario.time_step;
     INFO("row " << m);
     CHECK(problem.Required(m, 3, 4) == Approx(std::min(10.0, 4.0 + 4.0 * t)));

@@ -161,23 +161,38 @@ void ControlProblem::BuildRamps() {
   for (int i = 0; i < n_; ++i) ++cluster_size[root(i)];
   // `close` runs in (i, l) order, so each vehicle's ramps come together.
   ramps_first_.assign(static_cast<std::size_t>(n_) + 1, 0);
+  std::vector<std::vector<double>> values;  // per ramp, its rows
   for (const auto& [i, l] : close) {
     const double start = (initial_[i].head<2>() - initial_[l].head<2>()).norm();
     const double full = radii_[i] + radii_[l];
     const double rate = 0.5 / std::max(1, cluster_size[root(i)] - 1);
-    Ramp ramp{l, static_cast<int>(ramp_values_.size()), 0};
+    std::vector<double> ramp_rows;
     for (int m = 0; m < rows; ++m) {
       const double required = start + rate * (reach_at(i, m) + reach_at(l, m));
       if (required >= full) break;
-      ramp_values_.push_back(required);
-      ++ramp.rows;
+      ramp_rows.push_back(required);
     }
-    if (ramp.rows == 0) continue;
-    ramps_.push_back(ramp);
+    if (ramp_rows.empty()) continue;
+    ramps_.push_back({l});
     ++ramps_first_[i + 1];
-    ramp_rows_ = std::max(ramp_rows_, ramp.rows);
+    ramp_rows_ = std::max(ramp_rows_, static_cast<int>(ramp_rows.size()));
+    values.push_back(std::move(ramp_rows));
   }
   std::partial_sum(ramps_first_.begin(), ramps_first_.end(), ramps_first_.begin());
+  // Row-major, each ramp past its end holding r_i + r_l: an evaluation reads one row's values
+  // at a time, in the pairs' search order, so they are best together (pair-major, a row's
+  // reads missed the caches, 40% of an evaluation at n = 5000).
+  ramp_values_.assign(static_cast<std::size_t>(ramp_rows_) * ramps_.size(), 0.0);
+  for (int i = 0; i < n_; ++i) {
+    for (int r = ramps_first_[i]; r < ramps_first_[i + 1]; ++r) {
+      const double full = radii_[i] + radii_[ramps_[r].partner];
+      for (int m = 0; m < ramp_rows_; ++m) {
+        const bool on_ramp = m < static_cast<int>(values[r].size());
+        ramp_values_[static_cast<std::size_t>(m) * ramps_.size() + r] =
+            on_ramp ? values[r][m] : full;
+      }
+    }
+  }
 }
 
 bool ControlProblem::CanCoarsen(int factor) const {
@@ -206,7 +221,7 @@ double ControlProblem::Required(int m, int i, int l) const {
   if (m >= ramp_rows_) return full;
   for (int r = ramps_first_[i]; r < ramps_first_[i + 1]; ++r) {
     const Ramp& ramp = ramps_[r];
-    if (ramp.partner == l) return m < ramp.rows ? ramp_values_[ramp.first + m] : full;
+    if (ramp.partner == l) return ramp_values_[static_cast<std::size_t>(m) * ramps_.size() + r];
   }
   return full;
 }

@@ -199,13 +199,11 @@ class ControlProblem {
   std::vector<sim::DiscreteDynamics> discrete_;
   std::vector<std::vector<sim::DiscreteDynamics>> partial_;  // [i][j]: over (j + 1) / h of a step
   // Required distance per row while a pair (i, partner > i) that starts too close parts:
-  // ramp_values_[first, first + rows). Vehicle i's ramps are ramps_[ramps_first_[i],
-  // ramps_first_[i + 1]), a few at most, so Required scans them (a hash look-up per near pair
-  // was 13% of an evaluation at n = 5000).
+  // ramp r at row m < ramp_rows_ is ramp_values_[m * ramps_.size() + r] (r_i + r_l once it has
+  // parted). Vehicle i's ramps are ramps_[ramps_first_[i], ramps_first_[i + 1]), a few at most,
+  // so Required scans them (a hash look-up per near pair was 13% of an evaluation at n = 5000).
   struct Ramp {
     int partner;
-    int first;
-    int rows;
   };
   std::vector<int> ramps_first_;
   std::vector<Ramp> ramps_;

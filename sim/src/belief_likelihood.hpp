@@ -19,10 +19,12 @@ class LookLikelihood {
     silent_inside_ = silent_outside_ * (1.0 - look.detection_probability);
   }
 
-  double At(const Eigen::Vector2d& x) const {
-    const double silent = (x - center_).squaredNorm() <= r2_ ? silent_inside_ : silent_outside_;
-    return detected_ ? 1.0 - silent : silent;
-  }
+  bool Inside(const Eigen::Vector2d& x) const { return (x - center_).squaredNorm() <= r2_; }
+  double InsideValue() const { return detected_ ? 1.0 - silent_inside_ : silent_inside_; }
+  double OutsideValue() const { return detected_ ? 1.0 - silent_outside_ : silent_outside_; }
+  double At(const Eigen::Vector2d& x) const { return Inside(x) ? InsideValue() : OutsideValue(); }
+  const Eigen::Vector2d& Center() const { return center_; }
+  double Radius() const { return std::sqrt(r2_); }
 
  private:
   Eigen::Vector2d center_;

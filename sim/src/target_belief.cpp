@@ -95,8 +95,17 @@ void TargetBelief::PredictTo(double t) {
     const ManeuverInterval& in = model_.intervals[j];
     const double to = std::min(until, in.end);
     const double dt = to - from;
-    for (Particle& p : particles_) {
-      p.position += p.speed * dt * Eigen::Vector2d(std::cos(p.heading), std::sin(p.heading));
+    if (!directions_current_) {
+      directions_.resize(particles_.size());
+      for (std::size_t k = 0; k < particles_.size(); ++k) {
+        directions_[k] =
+            Eigen::Vector2d(std::cos(particles_[k].heading), std::sin(particles_[k].heading));
+      }
+      directions_current_ = true;
+    }
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+      Particle& p = particles_[k];
+      p.position += p.speed * dt * directions_[k];
     }
     from = to;
     if (from < until) {
@@ -107,6 +116,7 @@ void TargetBelief::PredictTo(double t) {
         p.heading = next.heading.Sample(rng_);
         p.speed = next.speed.Sample(rng_);
       }
+      directions_current_ = false;
     }
   }
   time_ = t;
@@ -123,12 +133,51 @@ void TargetBelief::Update(std::span<const Look> looks, std::span<const double> o
     terms.emplace_back(looks[i], others_silent.empty() ? 1.0 : others_silent[i]);
   }
   // The posterior weights are computed aside: an impossible report must leave them as they were.
-  likelihood_.resize(particles_.size());
+  // A look whose value outside its disk is exactly 1 (no report, no false alarms, no other
+  // target) changes only the particles inside it: it visits the bins its disk overlaps, not
+  // every particle. Each particle still takes its factors in look order, so the product is the
+  // one a pass over every look gives, to the bit.
+  const std::size_t n = particles_.size();
+  likelihood_.assign(n, 1.0);
+  double local_radius = 0.0;
+  for (const belief_detail::LookLikelihood& term : terms) {
+    if (term.OutsideValue() == 1.0) local_radius = std::max(local_radius, term.Radius());
+  }
+  if (local_radius > 0.0) BinParticles(local_radius);
+  for (const belief_detail::LookLikelihood& term : terms) {
+    if (term.OutsideValue() != 1.0 || !(local_radius > 0.0)) {
+      for (std::size_t k = 0; k < n; ++k) likelihood_[k] *= term.At(particles_[k].position);
+      continue;
+    }
+    // The bins of the disk's bounding box, widened so that rounding cannot drop an edge point.
+    const double reach = term.Radius() * (1.0 + 1e-9) + 1e-9;
+    const auto bin = [&](double x, double origin, int count) {
+      // Clamped before the cast: a disk far wider than the cloud must not overflow an int.
+      return static_cast<int>(std::clamp(std::floor((x - origin) / bin_cell_), 0.0, count - 1.0));
+    };
+    const Eigen::Vector2d& c = term.Center();
+    if (c.x() + reach < bin_origin_.x() || c.y() + reach < bin_origin_.y() ||
+        c.x() - reach > bin_origin_.x() + bins_x_ * bin_cell_ ||
+        c.y() - reach > bin_origin_.y() + bins_y_ * bin_cell_) {
+      continue;  // no particle can be inside
+    }
+    const double inside = term.InsideValue();
+    const int bx0 = bin(c.x() - reach, bin_origin_.x(), bins_x_);
+    const int bx1 = bin(c.x() + reach, bin_origin_.x(), bins_x_);
+    const int by0 = bin(c.y() - reach, bin_origin_.y(), bins_y_);
+    const int by1 = bin(c.y() + reach, bin_origin_.y(), bins_y_);
+    for (int by = by0; by <= by1; ++by) {
+      for (int b = by * bins_x_ + bx0; b <= by * bins_x_ + bx1; ++b) {
+        for (int e = bin_start_[b]; e < bin_start_[b + 1]; ++e) {
+          const int k = bin_particles_[e];
+          if (term.Inside(particles_[k].position)) likelihood_[k] *= inside;
+        }
+      }
+    }
+  }
   double total = 0.0;
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    double l = 1.0;
-    for (const belief_detail::LookLikelihood& term : terms) l *= term.At(particles_[k].position);
-    likelihood_[k] = l * particles_[k].weight;
+  for (std::size_t k = 0; k < n; ++k) {
+    likelihood_[k] *= particles_[k].weight;
     total += likelihood_[k];
   }
   if (!(total > 0.0) || !std::isfinite(total)) {
@@ -158,6 +207,7 @@ void TargetBelief::Resample() {
     u += step;
   }
   particles_.swap(scratch_);
+  directions_current_ = false;
   ++resamplings_;
   Regularise();
 }
@@ -199,6 +249,37 @@ void TargetBelief::Regularise() {
     const double dv = speed_kernel * StandardNormal(rng_);
     p.heading = Reflected(p.heading + dh, in.heading);
     p.speed = Reflected(p.speed + dv, in.speed);
+  }
+  directions_current_ = false;
+}
+
+void TargetBelief::BinParticles(double cell) {
+  Eigen::Vector2d low = particles_.front().position, high = low;
+  for (const Particle& p : particles_) {
+    low = low.cwiseMin(p.position);
+    high = high.cwiseMax(p.position);
+  }
+  // Bins at least a disk wide, and no more of them than about the particles (a spread-out
+  // cloud gets wider bins rather than a sparse index).
+  const Eigen::Vector2d extent = high - low;
+  const double fewest_wide = std::sqrt(static_cast<double>(particles_.size()));
+  bin_cell_ = std::max({cell, extent.x() / fewest_wide, extent.y() / fewest_wide});
+  bin_origin_ = low;
+  bins_x_ = static_cast<int>(extent.x() / bin_cell_) + 1;
+  bins_y_ = static_cast<int>(extent.y() / bin_cell_) + 1;
+  const auto bin_of = [&](const Eigen::Vector2d& x) {
+    const int bx = std::min(static_cast<int>((x.x() - low.x()) / bin_cell_), bins_x_ - 1);
+    const int by = std::min(static_cast<int>((x.y() - low.y()) / bin_cell_), bins_y_ - 1);
+    return by * bins_x_ + bx;
+  };
+  bin_start_.assign(static_cast<std::size_t>(bins_x_) * bins_y_ + 1, 0);
+  for (const Particle& p : particles_) ++bin_start_[bin_of(p.position) + 1];
+  for (std::size_t b = 1; b < bin_start_.size(); ++b) bin_start_[b] += bin_start_[b - 1];
+  bin_particles_.resize(particles_.size());
+  std::vector<int>& fill = scratch_bin_fill_;
+  fill.assign(bin_start_.begin(), bin_start_.end() - 1);
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    bin_particles_[fill[bin_of(particles_[k].position)]++] = static_cast<int>(k);
   }
 }
 

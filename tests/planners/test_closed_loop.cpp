@@ -5,11 +5,16 @@
 #include <thread>
 #include <vector>
 
+#include "closed_loop/predictive.hpp"
 #include "closed_loop/replan_schedule.hpp"
+#include "optimal_control/belief_replan.hpp"
+#include "optimal_control/optimal_control_planner.hpp"
+#include "optimal_control/vim_planner.hpp"
 #include "planner_test_support.hpp"
 #include "support/fingerprint.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
+#include "trackcover/planners/registry.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/target_belief.hpp"
@@ -329,4 +334,64 @@ TEST_CASE("closed-loop missions are the same whatever the thread count",
     // comparison is not of one flight with itself.
     CHECK(sequential[0] != sequential[1]);
   }
+}
+
+TEST_CASE("a re-plan with a horizon re-plans that far ahead and keeps the plan after it",
+          "[closed_loop]") {
+  const sim::Scenario scenario = FanScenario();
+  const planners::PlanningContext context(scenario);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::ParamValues values =
+      planners::ValidateParams("vim", registry.Find("vim")->params, {Param("loop", "closed")});
+  const int plan_steps = planners::OptimalControlPlanner::PlanSteps(scenario, values);
+  const double plan_dt = (scenario.tf - scenario.t0) / plan_steps;
+  const int first = plan_steps / 5;
+  const int remaining = plan_steps - first;
+  REQUIRE(remaining >= 8);
+  // A tail that no optimiser would leave as it is: the kept part is then told apart.
+  planners::ControlPlan tail(remaining, std::vector<Eigen::Vector2d>(1));
+  for (int k = 0; k < remaining; ++k) tail[k][0] = {0.9 * std::sin(0.7 * k), -0.4};
+  sim::Observation observation;
+  observation.step = first * (scenario.NumSteps() / plan_steps);
+  observation.time = scenario.TimeAt(observation.step);
+  const std::vector<Eigen::VectorXd> states = {*scenario.sensors[0].initial_position};
+  observation.vehicle_states = states;
+  std::vector<sim::TargetBelief> beliefs = {sim::TargetBelief(
+      scenario.targets[0].model, {}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
+  beliefs.front().PredictTo(observation.time);
+  observation.beliefs = beliefs;
+  const sim::GridGeometry grid = planners::PredictiveGrid(scenario, context.Coverage().Grid(), 0.0);
+  planners::BeliefReplan replan = planners::VimBeliefReplan(values);
+  const auto replanned = [&](double horizon, int hold) {
+    replan.horizon = horizon;
+    replan.hold = hold;
+    return planners::ReplanTail(scenario, observation, grid, plan_steps, first, replan,
+                                values.Double("alpha"), tail);
+  };
+  // 3.5 intervals ahead: 4 intervals, which are 2 whole controls of 2 intervals.
+  for (const int hold : {1, 2}) {
+    INFO("hold " << hold);
+    const planners::ReplannedTail windowed = replanned(3.5 * plan_dt, hold);
+    CHECK(windowed.window == 4);
+    REQUIRE(windowed.controls.size() == tail.size());
+    bool moved = false;
+    for (int k = 0; k < remaining; ++k) {
+      if (k >= windowed.window) CHECK(windowed.controls[k][0] == tail[k][0]);
+      if (k < windowed.window && windowed.controls[k][0] != tail[k][0]) moved = true;
+    }
+    CHECK(moved);
+  }
+  const planners::ReplannedTail two_controls = replanned(2.5 * plan_dt, 2);
+  CHECK(two_controls.window == 4);  // 3 intervals ahead, rounded up to whole held controls
+  // No horizon, or one past Tf: the re-plan covers what remains, the same to the bit.
+  const planners::ReplannedTail to_tf = replanned(0.0, 1);
+  const planners::ReplannedTail past_tf = replanned(2.0 * scenario.tf, 1);
+  CHECK(to_tf.window == remaining);
+  CHECK(past_tf.window == remaining);
+  CHECK(to_tf.controls == past_tf.controls);
+  CHECK(to_tf.controls != tail);
+  // The windowed problem is the remaining one cut short.
+  CHECK(planners::PredictiveProblem(scenario, observation, grid, plan_steps, first, 1,
+                                    values.Double("alpha"), 4)
+            .NumSteps() == 4);
 }

@@ -1,10 +1,14 @@
 // TargetBelief: prediction against the sampled track, Bayes' rule against posteriors known in
 // closed form, the empty look against the exact P_d, systematic resampling's counts, several
 // targets' others_silent, determinism, and the predictive against the prior's FastCoverage.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <random>
+#include <span>
+#include <vector>
 
 #include "support/paper_model.hpp"
 #include "support/workload.hpp"
@@ -156,6 +160,69 @@ TEST_CASE("belief: after an empty look, other disks hold P_d / (1 - P_d(looked))
     REQUIRE(expected > 0.01);
     CHECK(std::abs(got - expected) < 4.0 * StandardError(belief, expected * (1.0 - expected)));
   }
+}
+
+// The update visits only the particles binned near an empty look's disk; the reference here
+// multiplies every particle by every look's likelihood, as written in docs/belief.md, in look
+// order. Looks through the cloud, far from it, on its edge, with and without false alarms and
+// detections: the weights must agree to the bit.
+TEST_CASE("belief: the binned update gives every weight of the full product to the bit",
+          "[belief]") {
+  sim::TargetModel model = RingModel();
+  model.initial_covariance = 400.0 * Eigen::Matrix2d::Identity();
+  sim::TargetBelief belief = MakeBelief(model, 3000, 17, 1e-9);  // 1e-9: never resamples
+  belief.PredictTo(0.7);
+  const std::vector<sim::Particle> before(belief.Particles().begin(), belief.Particles().end());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> place(-60.0, 60.0), radius(0.5, 9.0);
+  std::vector<sim::Look> looks;
+  for (int i = 0; i < 40; ++i) {
+    looks.push_back(LookAt({place(rng), place(rng)}, radius(rng), i % 3 == 0 ? 0.8 : 1.0, false));
+  }
+  // Disks whose edge passes exactly through a particle, on either axis.
+  const Eigen::Vector2d edge = before[7].position;
+  looks.push_back(LookAt(edge + Eigen::Vector2d(4.0, 0.0), 4.0, 1.0, false));
+  looks.push_back(LookAt(edge - Eigen::Vector2d(0.0, 2.5), 2.5, 1.0, false));
+  looks.push_back(LookAt({500.0, -500.0}, 5.0, 1.0, false));      // far from every particle
+  looks.push_back(LookAt({3.0, -2.0}, 6.0, 0.9, true));           // a detection
+  looks.push_back(LookAt({-20.0, 10.0}, 5.0, 1.0, false, 0.01));  // false alarms possible
+  looks.push_back(LookAt({-1e6, 1e6}, 0.5, 1.0, false));          // far off, tiny
+  // The posterior weights by the formula, and how many differ from a belief's.
+  const auto mismatches = [&](const sim::TargetBelief& updated, std::span<const sim::Look> seen) {
+    std::vector<double> posterior(before.size());
+    double total = 0.0;
+    for (std::size_t k = 0; k < before.size(); ++k) {
+      double l = 1.0;
+      for (const sim::Look& look : seen) {
+        const bool inside =
+            (before[k].position - look.position).squaredNorm() <= look.radius * look.radius;
+        const double silent =
+            std::exp(-look.false_alarm_rate) * (inside ? 1.0 - look.detection_probability : 1.0);
+        l *= look.detected ? 1.0 - silent : silent;
+      }
+      posterior[k] = l * before[k].weight;
+      total += posterior[k];
+    }
+    REQUIRE(total > 0.0);
+    int differ = 0;
+    for (std::size_t k = 0; k < before.size(); ++k) {
+      if (updated.Particles()[k].weight != posterior[k] * (1.0 / total)) ++differ;
+    }
+    return differ;
+  };
+  sim::TargetBelief all = belief;
+  all.Update(looks);
+  REQUIRE(all.Resamplings() == 0);
+  CHECK(mismatches(all, looks) == 0);
+  // The looks did remove mass: the comparison is not of untouched weights.
+  const auto emptied = std::count_if(all.Particles().begin(), all.Particles().end(),
+                                     [](const sim::Particle& p) { return p.weight == 0.0; });
+  CHECK(emptied > 100);
+  // Looks that are all empty and local: every one takes the binned path.
+  const std::span<const sim::Look> empty_looks(looks.data(), 43);
+  sim::TargetBelief local = belief;
+  local.Update(empty_looks);
+  CHECK(mismatches(local, empty_looks) == 0);
 }
 
 TEST_CASE("belief: systematic resampling copies particle i N w_i times, rounded", "[belief]") {

@@ -14,11 +14,13 @@ namespace {
 // Closed-loop defaults, measured on paper_fig5 (docs/closed-loop.md, "Defaults"): a re-plan
 // keeps the planner grid (a control per planner interval), and runs a first round of 10
 // iterations (it starts from the current plan, near its optimum) and at most five more of 15,
-// which part the FoVs.
+// which part the FoVs, over the next 15 s (a receding horizon: half the CPU of planning to Tf
+// for about as much time in view).
 constexpr int kReplanHold = 1;
 constexpr int kReplanIterations = 10;
 constexpr int kReplanRounds = 6;
 constexpr int kReplanRoundIterations = 15;
+constexpr double kReplanHorizonSeconds = 15.0;
 
 PlanOptimiser VimOptimiser(const VimSettings& settings) {
   return [settings](const ControlProblem& problem, ControlPlan initial) {
@@ -80,6 +82,7 @@ BeliefReplan VimBeliefReplan(const ParamValues& values) {
   BeliefReplan replan;
   replan.cell = values.Double("predictive_cell");
   replan.hold = values.Int("replan_hold");
+  replan.horizon = values.Double("replan_horizon");
   replan.optimiser = VimOptimiser(settings);
   return replan;
 }
@@ -241,6 +244,15 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           "closed loop: a re-plan holds each control this many planner intervals "
                           "(more: fewer predictive times and a smaller problem, started from the "
                           "current plan's means over the held intervals)"});
+  entry.params.push_back({"replan_horizon",
+                          ParamType::kDouble,
+                          ShortestText(kReplanHorizonSeconds),
+                          0.0,
+                          1e6,
+                          {},
+                          "s, closed loop: a re-plan optimises the controls of this much time "
+                          "ahead and keeps the current plan's after it (a receding horizon; 0: "
+                          "to Tf)"});
   entry.params.push_back({"replan_iterations",
                           ParamType::kInt,
                           std::to_string(kReplanIterations),

@@ -72,6 +72,7 @@ class TargetBelief {
  private:
   void Resample();
   void Regularise();  // after resampling: headings and speeds parted (target_belief.cpp)
+  void BinParticles(double cell);  // Update's index of the particles by position
 
   TargetModel model_;
   BeliefSettings settings_;
@@ -80,6 +81,15 @@ class TargetBelief {
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;   // resampling's copy, kept to reuse its allocation
   std::vector<double> likelihood_;  // Update's posterior weights before normalising
+  // (cos, sin) of every particle's heading: a heading holds for a whole interval, so
+  // PredictTo's steps need not recompute them. Stale once a heading changes.
+  std::vector<Eigen::Vector2d> directions_;
+  bool directions_current_ = false;
+  // Update's index: the particles of bin c are bin_particles_[bin_start_[c] .. bin_start_[c+1]).
+  Eigen::Vector2d bin_origin_ = Eigen::Vector2d::Zero();
+  double bin_cell_ = 0.0;
+  int bins_x_ = 0, bins_y_ = 0;
+  std::vector<int> bin_start_, bin_particles_, scratch_bin_fill_;
   int resamplings_ = 0;
   int impossible_updates_ = 0;
 };

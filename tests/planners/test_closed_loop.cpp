@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "closed_loop/predictive.hpp"
@@ -135,6 +136,18 @@ TEST_CASE("closed-loop parameters are refused with their location and what is ex
   }
   // vim's open loop re-plans from the prior; greedy's and potential's never do.
   CHECK(refusal("vim", {{"replan_period", "2", line}}).empty());
+  // vim's re-plans on the belief: their settings mean nothing in open loop. At their defaults
+  // (however written) they pass.
+  for (const auto& [name, value, same] :
+       {std::tuple{"predictive_cell", "1", "0"}, std::tuple{"replan_hold", "2", "1"},
+        std::tuple{"replan_horizon", "20", "15.0"}, std::tuple{"replan_iterations", "20", "10"}}) {
+    INFO(name);
+    const std::string open = refusal("vim", {{name, value, line}});
+    CHECK_THAT(open, Catch::Contains("applies to loop=closed only"));
+    CHECK_THAT(open, Catch::Contains("s.yaml:12:7"));
+    CHECK(refusal("vim", {{"loop", "closed", line}, {name, value, line}}).empty());
+    CHECK(refusal("vim", {{name, same, line}}).empty());
+  }
   CHECK_THAT(refusal("greedy", {{"replan_period", "2", line}}),
              Catch::Contains("applies to loop=closed only"));
   CHECK_THAT(refusal("potential", {{"loop", "shut", line}}), Catch::Contains("open closed"));

@@ -88,6 +88,30 @@ LoopSettings ReadLoopSettings(const ParamValues& values) {
   return settings;
 }
 
+namespace {
+
+// Moved off its default for an open loop that would never read it: say so, not ignore it.
+// (By value, not by the scenario's keys: a baseline made inside vim sees vim's keys.)
+void RefuseForOpenLoop(const sim::Scenario& scenario, const ParamValues& values,
+                       const std::string& name, double default_value) {
+  if (values.All().count(name) == 0 || values.Double(name) == default_value) return;
+  throw sim::ScenarioError(ParamLocation(scenario, name), "planner.params." + name,
+                           name +
+                               " applies to loop=closed only, and this planner flies loop=open; "
+                               "set loop: closed, or leave " +
+                               name + " out");
+}
+
+}  // namespace
+
+void RefuseClosedLoopOnly(const sim::Scenario& scenario, const ParamValues& values,
+                          const std::vector<ParamDecl>& closed_only) {
+  if (ReadLoopSettings(values).closed) return;
+  for (const ParamDecl& decl : closed_only) {
+    RefuseForOpenLoop(scenario, values, decl.name, std::stod(decl.default_value));
+  }
+}
+
 void CheckLoopSettings(const sim::Scenario& scenario, const ParamValues& values,
                        bool open_loop_replans) {
   const LoopSettings settings = ReadLoopSettings(values);
@@ -104,17 +128,8 @@ void CheckLoopSettings(const sim::Scenario& scenario, const ParamValues& values,
   at_least_a_step("replan_period", settings.replan_period);
   at_least_a_step("replan_spacing", settings.replan_spacing);
   if (settings.closed) return;
-  // Moved off its default for an open loop that would never read it: say so, not ignore it.
-  // (By value, not by the scenario's keys: a baseline made inside vim sees vim's keys.)
-  const auto closed_only = [&](const std::string& name, double default_value) {
-    if (values.All().count(name) == 0 || values.Double(name) == default_value) return;
-    refuse(name, name +
-                     " applies to loop=closed only, and this planner flies loop=open; set "
-                     "loop: closed, or leave " +
-                     name + " out");
-  };
-  closed_only("replan_spacing", kDefaultReplanSpacing);
-  if (!open_loop_replans) closed_only("replan_period", 0.0);
+  RefuseForOpenLoop(scenario, values, "replan_spacing", kDefaultReplanSpacing);
+  if (!open_loop_replans) RefuseForOpenLoop(scenario, values, "replan_period", 0.0);
 }
 
 }  // namespace trackcover::planners

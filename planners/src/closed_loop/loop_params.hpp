@@ -48,5 +48,9 @@ LoopSettings ReadLoopSettings(const ParamValues& values);
 // for an open loop that would never use it.
 void CheckLoopSettings(const sim::Scenario& scenario, const ParamValues& values,
                        bool open_loop_replans);
+// Refuses (sim::ScenarioError at the parameter's line), for an open loop, any of `closed_only`
+// (numeric parameters a planner reads only in closed loop) set off its declared default.
+void RefuseClosedLoopOnly(const sim::Scenario& scenario, const ParamValues& values,
+                          const std::vector<ParamDecl>& closed_only);
 
 }  // namespace trackcover::planners

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "closed_loop/loop_params.hpp"
 #include "closed_loop/predictive.hpp"
 
 #include "optimal_control/optimal_control_planner.hpp"
@@ -261,16 +262,27 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           {},
                           "closed loop: iterations of a re-plan's first augmented-Lagrangian "
                           "round (warm-started: it starts near its optimum)"});
-  entry.check = [](const sim::Scenario& scenario, const ParamValues& values) {
+  // The re-plans' own settings: set for an open loop, which never reads them, they are refused.
+  std::vector<ParamDecl> closed_only;
+  for (const ParamDecl& decl : entry.params) {
+    if (decl.name == "predictive_cell" || decl.name == "replan_hold" ||
+        decl.name == "replan_horizon" || decl.name == "replan_iterations") {
+      closed_only.push_back(decl);
+    }
+  }
+  entry.check = [closed_only](const sim::Scenario& scenario, const ParamValues& values) {
     OptimalControlPlanner::CheckParams(scenario, values);
+    RefuseClosedLoopOnly(scenario, values, closed_only);
     if (values.Choice("first_run") == "apart" && values.Double("restart_rho") == 0.0) {
       throw sim::ScenarioError(ParamLocation(scenario, "first_run"), "planner.params.first_run",
                                "first_run = apart runs at restart_rho, which is 0");
     }
   };
   entry.needs = OptimalControlNeeds;
-  entry.make = [shared_init](const PlanningContext& context, const ParamValues& values) {
+  entry.make = [shared_init, closed_only](const PlanningContext& context,
+                                          const ParamValues& values) {
     OptimalControlPlanner::CheckParams(context.scenario(), values);
+    RefuseClosedLoopOnly(context.scenario(), values, closed_only);
     VimSettings settings = ReadVimSettings(values);
     const bool large = context.scenario().NumSensors() >= kKeepApartSensors;
     settings.end_stacked_rounds = large;

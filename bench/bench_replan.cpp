@@ -17,8 +17,10 @@
 #include <vector>
 
 #include "closed_loop/predictive.hpp"
+#include "greedy/greedy_planner.hpp"
 #include "optimal_control/belief_replan.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
+#include "optimal_control/search_start.hpp"
 #include "optimal_control/vim_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
@@ -37,13 +39,15 @@ struct Moment {
   int step = 0;
   std::vector<Eigen::VectorXd> states;
   std::vector<sim::TargetBelief> beliefs;
-  planners::ControlPlan tail;  // planner grid, from the step's interval on
+  planners::ControlPlan tail;                // planner grid, from the step's interval on
+  std::vector<sim::DetectionEvent> reports;  // the detection's, at the "detection" moment
   sim::Observation Observation(const sim::Scenario& scenario) const {
     sim::Observation observation;
     observation.step = step;
     observation.time = scenario.TimeAt(step);
     observation.vehicle_states = states;
     observation.beliefs = beliefs;
+    observation.detections_so_far = reports;
     return observation;
   }
 };
@@ -148,6 +152,9 @@ const Mission& PaperMission() {
     m.moments.push_back(MakeMoment(m, flight, "early", *unseen_track, 50));
     m.moments.push_back(MakeMoment(m, flight, "late", *unseen_track, 400));
     m.moments.push_back(MakeMoment(m, flight, "detection", *seen_track, on_grid(*seen_step)));
+    // The report the re-plan answers (a re-plan before any report also searches).
+    m.moments.back().reports = {
+        {*seen_step, m.scenario.TimeAt(*seen_step), 0, 0, Eigen::Vector2d::Zero()}};
     m.track = *seen_track;
     m.moments.push_back(MakeMoment(m, flight, "empty_looks", *unseen_track, 250));
     return m;
@@ -162,6 +169,13 @@ void BM_Replan(benchmark::State& state, int moment_index, double cell, int hold)
   replan.cell = cell;
   replan.hold = hold;
   const sim::Scenario& s = m.scenario;
+  // The search start as the planner makes it (vim_planner.cpp), its tables built outside the
+  // timing.
+  const planners::PlanningContext context(s);
+  const planners::GreedyOptions greedy;
+  replan.search_start =
+      planners::GreedySearchStart(planners::SharedGreedyPrecomputation(context, greedy),
+                                  greedy.grid_spacing, greedy.control_weight);
   const sim::GridGeometry grid =
       planners::PredictiveGrid(s, planners::PlanningContext(s).Coverage().Grid(), cell);
   const int first = moment.step / (s.NumSteps() / m.plan_steps);
@@ -181,6 +195,8 @@ void BM_Replan(benchmark::State& state, int moment_index, double cell, int hold)
   state.counters["J_start_ref"] = reference.Evaluate(moment.tail, {}).coverage;
   state.counters["iterations"] = replanned.optimised.iterations;
   state.counters["violation"] = replanned.max_violation;
+  state.counters["from_search_start"] = replanned.from_search_start;
+  state.counters["from_first_look"] = replanned.from_first_look;
 }
 
 // The re-plan's problem alone: the predictive and its coverage field.
@@ -206,15 +222,23 @@ double ThreadSeconds() {
 
 // Every re-plan of one closed-loop mission (the detection moment's track, in the world with
 // its beliefs and contacts): the median and the largest CPU time, and how many there were.
-void BM_MissionReplans(benchmark::State& state) {
+// `search`: vim's search before the first report at its defaults (search_start, first_look),
+// or off.
+void BM_MissionReplans(benchmark::State& state, bool search) {
   const Mission& m = PaperMission();
   const sim::Scenario& s = m.scenario;
   const planners::PlannerRegistry registry = planners::BuiltinPlanners();
   const planners::PlannerEntry& vim = *registry.Find("vim");
   const planners::PlanningContext context(s);
+  std::vector<sim::PlannerParam> given = {{"loop", "closed", {"bench", 0, 0}}};
+  if (!search) {
+    given.push_back({"search_start", "none", {"bench", 0, 0}});
+    given.push_back({"first_look", "false", {"bench", 0, 0}});
+  }
+  const planners::ParamValues values = planners::ValidateParams("vim", vim.params, given);
   std::vector<double> replans;
   for (auto _ : state) {
-    const auto planner = vim.make(context, m.values);
+    const auto planner = vim.make(context, values);
     std::mt19937_64 rng =
         sim::MakeStream(s.seed, sim::kStreamTargetTrack, static_cast<std::uint64_t>(m.track));
     const std::vector<Eigen::Vector2d> starts = sim::InitialPositions(s, s.seed);
@@ -255,9 +279,12 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
     }
   }
-  benchmark::RegisterBenchmark("BM_MissionReplans", BM_MissionReplans)
-      ->Unit(benchmark::kMillisecond)
-      ->Iterations(1);
+  for (const bool search : {true, false}) {
+    benchmark::RegisterBenchmark(search ? "BM_MissionReplans" : "BM_MissionReplans/no_search",
+                                 BM_MissionReplans, search)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -25,6 +25,7 @@ add_library(trackcover_planners
   src/optimal_control/plan_tracker.cpp
   src/optimal_control/optimal_control_planner.cpp
   src/optimal_control/belief_replan.cpp
+  src/optimal_control/search_start.cpp
   src/optimal_control/box_quasi_newton.cpp
   src/optimal_control/vim_optimizer.cpp
   src/optimal_control/paper_vim.cpp

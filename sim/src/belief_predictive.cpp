@@ -28,10 +28,20 @@ struct FlightPlan {
   std::vector<Eigen::Vector2d> origin;  // [s * particles + p]
   std::vector<Eigen::Vector2d> velocity;
   std::vector<double> weight;  // per particle
+  // With planned looks, the weight each particle deposits at time k: [k * particles + p].
+  std::vector<double> deposited;
 
   Eigen::Vector2d PositionAt(int s, int p, double t) const {
     const std::size_t i = static_cast<std::size_t>(s) * particles + p;
     return origin[i] + (t - start[s]) * velocity[i];
+  }
+  // The particle's position at t (past Tf it stands still, as the world's targets do).
+  Eigen::Vector2d PositionAt(int p, double t) const {
+    const double tc = std::min(t, model->intervals.back().end);
+    return PositionAt(model->IntervalAt(tc) - first_interval, p, tc);
+  }
+  double DepositedWeight(int k, int p) const {
+    return deposited.empty() ? weight[p] : deposited[static_cast<std::size_t>(k) * particles + p];
   }
 };
 
@@ -78,6 +88,39 @@ FlightPlan PlanFlights(const TargetBelief& belief, std::mt19937_64 rng) {
   return plan;
 }
 
+// FlightPlan::deposited: each particle's weight at time k times the probability that no look
+// before k saw it (1 - detection_probability for every look whose disk held it).
+void DiscountByLooks(FlightPlan& plan, const std::vector<double>& times,
+                     std::span<const std::vector<Look>> looks) {
+  plan.deposited.resize(times.size() * static_cast<std::size_t>(plan.particles));
+  std::vector<double> unseen = plan.weight;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    std::copy(unseen.begin(), unseen.end(), plan.deposited.begin() + k * plan.particles);
+    if (looks[k].empty()) continue;
+    for (int p = 0; p < plan.particles; ++p) {
+      if (!(unseen[p] > 0.0)) continue;
+      const Eigen::Vector2d x = plan.PositionAt(p, times[k]);
+      for (const Look& look : looks[k]) {
+        if ((x - look.position).squaredNorm() <= look.radius * look.radius) {
+          unseen[p] *= 1.0 - look.detection_probability;
+        }
+      }
+    }
+  }
+}
+
+void CheckPlannedLooks(const std::vector<double>& times,
+                       std::span<const std::vector<Look>> planned_looks) {
+  if (planned_looks.size() != times.size()) {
+    throw std::invalid_argument("PredictiveCoverage: " + std::to_string(planned_looks.size()) +
+                                " lists of planned looks for " + std::to_string(times.size()) +
+                                " times");
+  }
+  if (!std::is_sorted(times.begin(), times.end())) {
+    throw std::invalid_argument("PredictiveCoverage: planned looks need increasing times");
+  }
+}
+
 // The weighted particles of every plan at time t, each spread over its 4 x 4 nearest nodes by
 // the cubic B-spline weights (they sum to 1, so the deposit keeps the mass), as a density.
 class Depositor {
@@ -86,7 +129,8 @@ class Depositor {
 
   // The density (1/m^2) at the nodes of a box around the particles' footprints, in a buffer
   // reused from one time to the next (fresh boxes would cost page faults every time).
-  const coverage_detail::Box<double>& At(const std::vector<FlightPlan>& plans, double t) {
+  // Time index `time` of the plans' deposited weights is t.
+  const coverage_detail::Box<double>& At(const std::vector<FlightPlan>& plans, int time, double t) {
     u_.clear();
     v_.clear();
     w_.clear();
@@ -97,7 +141,8 @@ class Depositor {
       const double tc = std::min(t, model.intervals.back().end);
       const int s = model.IntervalAt(tc) - plan.first_interval;
       for (int p = 0; p < plan.particles; ++p) {
-        if (!(plan.weight[p] > 0.0)) continue;
+        const double weight = plan.DepositedWeight(time, p);
+        if (!(weight > 0.0)) continue;
         const Eigen::Vector2d x = plan.PositionAt(s, p, tc);
         const double u = coverage_detail::IndexInRange((x.x() - grid_.x0) * inv_h, 0, grid_.nx);
         const double v = coverage_detail::IndexInRange((x.y() - grid_.y0) * inv_h, 0, grid_.ny);
@@ -111,7 +156,7 @@ class Depositor {
         y1 = std::max(y1, iv + 3);
         u_.push_back(u);
         v_.push_back(v);
-        w_.push_back(plan.weight[p]);
+        w_.push_back(weight);
       }
     }
     x0 = std::max(x0, 0);
@@ -154,6 +199,13 @@ class Depositor {
 
 FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const GridGeometry& grid,
                                 std::vector<double> times, std::uint64_t seed, int threads) {
+  return PredictiveCoverage(beliefs, grid, std::move(times), seed, threads, {});
+}
+
+FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const GridGeometry& grid,
+                                std::vector<double> times, std::uint64_t seed, int threads,
+                                std::span<const std::vector<Look>> planned_looks) {
+  if (!planned_looks.empty()) CheckPlannedLooks(times, planned_looks);
   if (!(grid.cell > 0.0) || grid.nx < 1 || grid.ny < 1) {
     throw std::invalid_argument("PredictiveCoverage: the grid is empty");
   }
@@ -176,6 +228,7 @@ FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const Gri
   plans.reserve(beliefs.size());
   for (std::size_t b = 0; b < beliefs.size(); ++b) {
     plans.push_back(PlanFlights(beliefs[b], MakeStream(seed, kStreamBeliefPredictive, b)));
+    if (!planned_looks.empty()) DiscountByLooks(plans.back(), times, planned_looks);
   }
   const auto start = std::chrono::steady_clock::now();
   auto data = std::make_shared<FastCoverage::Data>();
@@ -187,7 +240,7 @@ FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const Gri
   // edge, float. The box is already the particles' footprint, so there is nothing to trim.
   coverage_detail::ForEachIndexInParallel(static_cast<int>(data->times.size()), threads, [&] {
     return [&, depositor = Depositor(grid)](int k) mutable {
-      const coverage_detail::Box<double>& box = depositor.At(plans, data->times[k]);
+      const coverage_detail::Box<double>& box = depositor.At(plans, k, data->times[k]);
       data->marginals[k] = coverage_detail::SharpenedForDisk(box, coverage_detail::Extent(box),
                                                              coverage_detail::kNegligibleMarginal);
     };

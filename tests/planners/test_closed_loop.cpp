@@ -8,14 +8,17 @@
 
 #include "closed_loop/predictive.hpp"
 #include "closed_loop/replan_schedule.hpp"
+#include "greedy/greedy_planner.hpp"
 #include "optimal_control/belief_replan.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
+#include "optimal_control/search_start.hpp"
 #include "optimal_control/vim_planner.hpp"
 #include "planner_test_support.hpp"
 #include "support/fingerprint.hpp"
 #include "support/scripted_planner.hpp"
 #include "trackcover/planners/evaluation.hpp"
 #include "trackcover/planners/registry.hpp"
+#include "trackcover/sim/coverage_field.hpp"
 #include "trackcover/sim/mission.hpp"
 #include "trackcover/sim/random.hpp"
 #include "trackcover/sim/target_belief.hpp"
@@ -140,7 +143,8 @@ TEST_CASE("closed-loop parameters are refused with their location and what is ex
   // (however written) they pass.
   for (const auto& [name, value, same] :
        {std::tuple{"predictive_cell", "1", "0"}, std::tuple{"replan_hold", "2", "1"},
-        std::tuple{"replan_horizon", "20", "15.0"}, std::tuple{"replan_iterations", "20", "10"}}) {
+        std::tuple{"replan_horizon", "20", "15.0"}, std::tuple{"replan_iterations", "20", "10"},
+        std::tuple{"search_start", "none", "greedy"}, std::tuple{"first_look", "false", "true"}}) {
     INFO(name);
     const std::string open = refusal("vim", {{name, value, line}});
     CHECK_THAT(open, Catch::Contains("applies to loop=closed only"));
@@ -349,6 +353,35 @@ TEST_CASE("closed-loop missions are the same whatever the thread count",
   }
 }
 
+namespace {
+
+// A re-plan's inputs at world step `step`: the vehicles at their initial positions and the
+// prior's belief predicted to then, on the default predictive grid. The observation points into
+// the members, so the struct is neither copied nor moved.
+struct ReplanInputs {
+  ReplanInputs(const sim::Scenario& scenario, const planners::PlanningContext& context, int step)
+      : grid(planners::PredictiveGrid(scenario, context.Coverage().Grid(), 0.0)) {
+    for (const sim::SensorSpec& sensor : scenario.sensors)
+      states.push_back(*sensor.initial_position);
+    beliefs.emplace_back(scenario.targets[0].model, sim::BeliefSettings{},
+                         sim::MakeStream(scenario.seed, sim::kStreamBelief));
+    observation.step = step;
+    observation.time = scenario.TimeAt(step);
+    if (step > 0) beliefs.front().PredictTo(observation.time);
+    observation.vehicle_states = states;
+    observation.beliefs = beliefs;
+  }
+  ReplanInputs(const ReplanInputs&) = delete;
+  ReplanInputs& operator=(const ReplanInputs&) = delete;
+
+  std::vector<Eigen::VectorXd> states;
+  std::vector<sim::TargetBelief> beliefs;
+  sim::GridGeometry grid;
+  sim::Observation observation;
+};
+
+}  // namespace
+
 TEST_CASE("a re-plan with a horizon re-plans that far ahead and keeps the plan after it",
           "[closed_loop]") {
   const sim::Scenario scenario = FanScenario();
@@ -364,16 +397,9 @@ TEST_CASE("a re-plan with a horizon re-plans that far ahead and keeps the plan a
   // A tail that no optimiser would leave as it is: the kept part is then told apart.
   planners::ControlPlan tail(remaining, std::vector<Eigen::Vector2d>(1));
   for (int k = 0; k < remaining; ++k) tail[k][0] = {0.9 * std::sin(0.7 * k), -0.4};
-  sim::Observation observation;
-  observation.step = first * (scenario.NumSteps() / plan_steps);
-  observation.time = scenario.TimeAt(observation.step);
-  const std::vector<Eigen::VectorXd> states = {*scenario.sensors[0].initial_position};
-  observation.vehicle_states = states;
-  std::vector<sim::TargetBelief> beliefs = {sim::TargetBelief(
-      scenario.targets[0].model, {}, sim::MakeStream(scenario.seed, sim::kStreamBelief))};
-  beliefs.front().PredictTo(observation.time);
-  observation.beliefs = beliefs;
-  const sim::GridGeometry grid = planners::PredictiveGrid(scenario, context.Coverage().Grid(), 0.0);
+  ReplanInputs inputs(scenario, context, first * (scenario.NumSteps() / plan_steps));
+  sim::Observation& observation = inputs.observation;
+  const sim::GridGeometry& grid = inputs.grid;
   planners::BeliefReplan replan = planners::VimBeliefReplan(values);
   const auto replanned = [&](double horizon, int hold) {
     replan.horizon = horizon;
@@ -407,4 +433,145 @@ TEST_CASE("a re-plan with a horizon re-plans that far ahead and keeps the plan a
   CHECK(planners::PredictiveProblem(scenario, observation, grid, plan_steps, first, 1,
                                     values.Double("alpha"), 4)
             .NumSteps() == 4);
+}
+
+TEST_CASE("before any report a re-plan starts from greedy's sites where the plan sees nothing",
+          "[closed_loop]") {
+  // The sensor waits far from the fan: no disk it can reach from its plan (u = 0) holds any of
+  // the belief, so the objective's gradient is zero there and the optimiser leaves it idle.
+  sim::Scenario scenario = FanScenario();
+  scenario.sensors[0].initial_position = Eigen::Vector2d(65.0, 80.0);
+  const planners::PlanningContext context(scenario);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::ParamValues values =
+      planners::ValidateParams("vim", registry.Find("vim")->params, {Param("loop", "closed")});
+  const int plan_steps = planners::OptimalControlPlanner::PlanSteps(scenario, values);
+  const int first = plan_steps / 5;
+  const planners::ControlPlan tail(plan_steps - first, std::vector<Eigen::Vector2d>(1));
+  ReplanInputs inputs(scenario, context, first * (scenario.NumSteps() / plan_steps));
+  sim::Observation& observation = inputs.observation;
+  const sim::GridGeometry& grid = inputs.grid;
+  planners::BeliefReplan replan = planners::VimBeliefReplan(values);
+  const auto replanned = [&] {
+    return planners::ReplanTail(scenario, observation, grid, plan_steps, first, replan,
+                                values.Double("alpha"), tail);
+  };
+
+  const planners::ReplannedTail idle = replanned();
+  CHECK(idle.coverage < 1e-9);
+  CHECK(idle.controls == tail);
+  CHECK_FALSE(idle.from_search_start);
+
+  const planners::GreedyOptions greedy;
+  replan.search_start =
+      planners::GreedySearchStart(planners::SharedGreedyPrecomputation(context, greedy),
+                                  greedy.grid_spacing, greedy.control_weight);
+  const planners::ReplannedTail searched = replanned();
+  INFO("idle J " << idle.coverage << ", from greedy's sites " << searched.start_coverage << " -> "
+                 << searched.coverage);
+  CHECK(searched.from_search_start);
+  CHECK(searched.coverage > 0.05);
+  CHECK(searched.coverage >= searched.start_coverage);
+  CHECK(searched.max_violation == 0.0);
+
+  // Once a sensor has reported (a false alarm as much as a detection), the tail alone: the same
+  // re-plan to the bit as without a search start.
+  const std::vector<sim::DetectionEvent> reports = {
+      {1, scenario.TimeAt(1), 0, sim::DetectionEvent::kFalseAlarm, {65.0, 80.0}}};
+  observation.detections_so_far = reports;
+  const planners::ReplannedTail reported = replanned();
+  CHECK_FALSE(reported.from_search_start);
+  CHECK(reported.controls == idle.controls);
+  CHECK(reported.coverage == idle.coverage);
+}
+
+TEST_CASE("before any report a re-plan is rated by what its looks see first", "[closed_loop]") {
+  // A still target, x1 ~ N((100, 100), 100 I), and four 5 m sensors 12 m from its mean.
+  sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 100.0, 0.05, 6.0);
+  scenario.seed = 4;
+  scenario.sensors.clear();
+  for (int i = 0; i < 4; ++i) {
+    sim::SensorSpec sensor;
+    sensor.fov_radius = 5.0;
+    sensor.dynamics = sim::VehicleDynamics::SingleIntegrator(5.0);
+    sensor.initial_position =
+        Eigen::Vector2d(100.0 + 12.0 * std::cos(1.7 * i), 100.0 + 12.0 * std::sin(1.7 * i));
+    scenario.sensors.push_back(sensor);
+  }
+  const int n = scenario.NumSensors();
+  const planners::PlanningContext context(scenario);
+  const planners::PlannerRegistry registry = planners::BuiltinPlanners();
+  const planners::ParamValues values =
+      planners::ValidateParams("vim", registry.Find("vim")->params, {Param("loop", "closed")});
+  const int plan_steps = planners::OptimalControlPlanner::PlanSteps(scenario, values);
+  REQUIRE(plan_steps == scenario.NumSteps());  // a planner interval is a world step here
+  const planners::ControlPlan tail(plan_steps, std::vector<Eigen::Vector2d>(n));
+  ReplanInputs inputs(scenario, context, 0);
+  sim::Observation& observation = inputs.observation;
+  const sim::GridGeometry& grid = inputs.grid;
+  const std::vector<Eigen::VectorXd>& states = inputs.states;
+  planners::BeliefReplan replan = planners::VimBeliefReplan(values);
+  REQUIRE(replan.first_look);  // the default
+  const auto replanned = [&] {
+    return planners::ReplanTail(scenario, observation, grid, plan_steps, 0, replan,
+                                values.Double("alpha"), tail);
+  };
+  // The rating assembled here from its definition: (1/K) sum_k sum_i P_d of sensor i at t_k on
+  // the predictive less what the plan's looks at t_1 .. t_{k-1} see, the plan flown from the
+  // starts.
+  const auto seen_first = [&](const planners::ControlPlan& controls) {
+    const sim::DiscreteDynamics d =
+        sim::Discretize(scenario.sensors[0].dynamics, (scenario.tf - scenario.t0) / plan_steps);
+    std::vector<Eigen::VectorXd> s = states;
+    std::vector<std::vector<Eigen::Vector2d>> positions;
+    std::vector<std::vector<sim::Look>> looks;
+    for (const auto& u : controls) {
+      positions.emplace_back();
+      looks.emplace_back();
+      for (int i = 0; i < n; ++i) {
+        s[i] = d.ad * s[i] + d.bd * u[i];
+        positions.back().push_back(s[i].head<2>());
+        sim::Look look;
+        look.position = s[i].head<2>();
+        look.radius = 5.0;
+        looks.back().push_back(look);
+      }
+    }
+    const sim::CoverageField field(
+        planners::ObservedPredictive(observation, grid,
+                                     planners::StepTimes(scenario, 0, 1, plan_steps), scenario.seed,
+                                     looks),
+        5.0);
+    double j = 0.0;
+    for (int k = 0; k < plan_steps; ++k) {
+      for (int i = 0; i < n; ++i) j += field.Pd(k, positions[k][i]);
+    }
+    return j / plan_steps;
+  };
+
+  const planners::ReplannedTail rated = replanned();
+  replan.first_look = false;
+  const planners::ReplannedTail detections = replanned();
+  INFO("seen first (J): the expected detections' plan " << rated.seen_first_start << ", flown "
+                                                        << rated.seen_first);
+  CHECK_FALSE(detections.from_first_look);
+  CHECK(detections.seen_first == 0.0);  // not rated
+  // Rated as defined: the expected detections' plan (the plan without the rating) and what is
+  // flown, which is that plan unless the other rates higher.
+  CHECK(rated.seen_first_start == Approx(seen_first(detections.controls)).epsilon(1e-9));
+  CHECK(rated.seen_first == Approx(seen_first(rated.controls)).epsilon(1e-9));
+  CHECK(rated.seen_first >= rated.seen_first_start);
+  CHECK((rated.controls == detections.controls) == !rated.from_first_look);
+  // Less than the expected detections: every look after the first counts less what it re-sees.
+  CHECK(rated.seen_first_start < 0.8 * detections.coverage);
+
+  // Once a sensor has reported, the expected detections alone: the same re-plan to the bit.
+  const std::vector<sim::DetectionEvent> reports = {
+      {1, scenario.TimeAt(1), 0, sim::DetectionEvent::kFalseAlarm, {100.0, 100.0}}};
+  observation.detections_so_far = reports;
+  replan.first_look = true;
+  const planners::ReplannedTail reported = replanned();
+  CHECK_FALSE(reported.from_first_look);
+  CHECK(reported.seen_first == 0.0);
+  CHECK(reported.controls == detections.controls);
 }

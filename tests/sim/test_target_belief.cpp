@@ -372,3 +372,54 @@ TEST_CASE("belief: the predictive of an un-updated belief is the prior's P_d", "
   }
   CHECK(compared >= 8);
 }
+
+TEST_CASE("belief: the predictive discounted by planned looks keeps what they would not see",
+          "[belief]") {
+  // A target that does not move (10^-9 m/s), so each particle stays where the belief has it and
+  // what a look sees is the belief's own mass in its disk.
+  sim::TargetModel model;
+  model.initial_mean = {100.0, 100.0};
+  model.initial_covariance = 25.0 * Eigen::Matrix2d::Identity();
+  sim::ManeuverInterval still;
+  still.start = 0.0;
+  still.end = 10.0;
+  still.heading = sim::ScalarDistribution::Uniform(-std::numbers::pi, std::numbers::pi);
+  still.speed = sim::ScalarDistribution::Uniform(0.0, 1e-9);
+  model.intervals = {still};
+  const std::vector<sim::TargetBelief> beliefs = {MakeBelief(model, 20000, 3)};
+  sim::GridGeometry grid;
+  grid.x0 = 50.0;
+  grid.y0 = 50.0;
+  grid.cell = 1.0;
+  grid.nx = 101;
+  grid.ny = 101;
+  const std::vector<double> times = {1.0, 2.0, 3.0, 4.0};
+  // A certain look at the mean at t = 2, a half-sure one beside it at t = 3 (disjoint disks).
+  const Eigen::Vector2d first(100.0, 100.0), second(110.0, 100.0);
+  const std::vector<std::vector<sim::Look>> looks = {
+      {}, {LookAt(first, 5.0, 1.0, false)}, {LookAt(second, 4.0, 0.5, false)}, {}};
+  const sim::FastCoverage plain = sim::PredictiveCoverage(beliefs, grid, times, 7, 1);
+  const sim::FastCoverage discounted = sim::PredictiveCoverage(beliefs, grid, times, 7, 1, looks);
+  // Up to and at the first look nothing is discounted: the same bits.
+  for (int k = 0; k < 2; ++k) CHECK(discounted.Density(k).values == plain.Density(k).values);
+  // After it, the certain look's disk is empty (inside the deposit's blur of two cells) ...
+  CHECK(plain.Pd(2, first, 2.5) > 0.1);
+  CHECK(std::abs(discounted.Pd(2, first, 2.5)) < 1e-6);
+  // ... and the mass left is what neither look would see: 1 - P(first disk) - 0.5 P(second).
+  const double p_first = beliefs[0].ProbabilityInDisk(first, 5.0);
+  const double p_second = beliefs[0].ProbabilityInDisk(second, 4.0);
+  REQUIRE(p_first > 0.3);
+  REQUIRE(p_second > 0.01);
+  const double plain_mass = plain.Density(3).Mass();
+  INFO("mass " << discounted.Density(2).Mass() / plain_mass << " and "
+               << discounted.Density(3).Mass() / plain_mass << " of the plain predictive's");
+  CHECK(discounted.Density(2).Mass() / plain.Density(2).Mass() ==
+        Approx(1.0 - p_first).epsilon(1e-5));
+  CHECK(discounted.Density(3).Mass() / plain_mass ==
+        Approx(1.0 - p_first - 0.5 * p_second).epsilon(1e-5));
+  // Far from both looks the predictive is the plain one.
+  CHECK(discounted.Pd(3, {80.0, 80.0}, 5.0) == Approx(plain.Pd(3, {80.0, 80.0}, 5.0)));
+  const std::vector<std::vector<sim::Look>> too_few(3);
+  CHECK_THROWS_AS(sim::PredictiveCoverage(beliefs, grid, times, 7, 1, too_few),
+                  std::invalid_argument);
+}

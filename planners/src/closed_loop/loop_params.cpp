@@ -90,16 +90,20 @@ LoopSettings ReadLoopSettings(const ParamValues& values) {
 
 namespace {
 
-// Moved off its default for an open loop that would never read it: say so, not ignore it.
-// (By value, not by the scenario's keys: a baseline made inside vim sees vim's keys.)
-void RefuseForOpenLoop(const sim::Scenario& scenario, const ParamValues& values,
-                       const std::string& name, double default_value) {
-  if (values.All().count(name) == 0 || values.Double(name) == default_value) return;
+[[noreturn]] void RefuseSetForOpenLoop(const sim::Scenario& scenario, const std::string& name) {
   throw sim::ScenarioError(ParamLocation(scenario, name), "planner.params." + name,
                            name +
                                " applies to loop=closed only, and this planner flies loop=open; "
                                "set loop: closed, or leave " +
                                name + " out");
+}
+
+// Moved off its default for an open loop that would never read it: say so, not ignore it.
+// (By value, not by the scenario's keys: a baseline made inside vim sees vim's keys.)
+void RefuseForOpenLoop(const sim::Scenario& scenario, const ParamValues& values,
+                       const std::string& name, double default_value) {
+  if (values.All().count(name) == 0 || values.Double(name) == default_value) return;
+  RefuseSetForOpenLoop(scenario, name);
 }
 
 }  // namespace
@@ -108,7 +112,15 @@ void RefuseClosedLoopOnly(const sim::Scenario& scenario, const ParamValues& valu
                           const std::vector<ParamDecl>& closed_only) {
   if (ReadLoopSettings(values).closed) return;
   for (const ParamDecl& decl : closed_only) {
-    RefuseForOpenLoop(scenario, values, decl.name, std::stod(decl.default_value));
+    if (decl.type == ParamType::kDouble || decl.type == ParamType::kInt) {
+      RefuseForOpenLoop(scenario, values, decl.name, std::stod(decl.default_value));
+      continue;
+    }
+    if (values.All().count(decl.name) == 0) continue;
+    const bool at_default = decl.type == ParamType::kBool
+                                ? values.Bool(decl.name) == (decl.default_value == "true")
+                                : values.Choice(decl.name) == decl.default_value;
+    if (!at_default) RefuseSetForOpenLoop(scenario, decl.name);
   }
 }
 

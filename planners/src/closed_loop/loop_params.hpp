@@ -49,7 +49,7 @@ LoopSettings ReadLoopSettings(const ParamValues& values);
 void CheckLoopSettings(const sim::Scenario& scenario, const ParamValues& values,
                        bool open_loop_replans);
 // Refuses (sim::ScenarioError at the parameter's line), for an open loop, any of `closed_only`
-// (numeric parameters a planner reads only in closed loop) set off its declared default.
+// (parameters a planner reads only in closed loop) set off its declared default.
 void RefuseClosedLoopOnly(const sim::Scenario& scenario, const ParamValues& values,
                           const std::vector<ParamDecl>& closed_only);
 

@@ -46,14 +46,15 @@ std::vector<double> StepTimes(const sim::Scenario& scenario, int from_step, int 
 
 sim::FastCoverage ObservedPredictive(const sim::Observation& observation,
                                      const sim::GridGeometry& grid, std::vector<double> times,
-                                     std::uint64_t scenario_seed) {
+                                     std::uint64_t scenario_seed,
+                                     std::span<const std::vector<sim::Look>> planned_looks) {
   if (observation.beliefs.empty()) {
     throw std::logic_error(
         "a closed-loop planner was flown without a belief (the world keeps one only for "
         "planners whose UsesBelief() is true)");
   }
   return sim::PredictiveCoverage(observation.beliefs, grid, std::move(times),
-                                 PredictiveSeed(scenario_seed, observation.step));
+                                 PredictiveSeed(scenario_seed, observation.step), 1, planned_looks);
 }
 
 }  // namespace trackcover::planners

@@ -3,6 +3,7 @@
 // targets' positions from the belief the world keeps (sim::PredictiveCoverage), on a grid and
 // at times of the planner's choosing.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "trackcover/sim/belief.hpp"
@@ -29,8 +30,11 @@ std::vector<double> StepTimes(const sim::Scenario& scenario, int from_step, int 
 // The belief's predictive at `times` (each >= observation.time) on `grid`, summed over the
 // targets. Throws std::logic_error when the observation carries no belief: a closed-loop
 // planner flown by a world that keeps none (sim::Planner::UsesBelief) is a caller's error.
+// With planned_looks (one list per time), each particle's mass at a time is reduced by the
+// planned looks before it that would see it (sim::PredictiveCoverage's second form).
 sim::FastCoverage ObservedPredictive(const sim::Observation& observation,
                                      const sim::GridGeometry& grid, std::vector<double> times,
-                                     std::uint64_t scenario_seed);
+                                     std::uint64_t scenario_seed,
+                                     std::span<const std::vector<sim::Look>> planned_looks = {});
 
 }  // namespace trackcover::planners

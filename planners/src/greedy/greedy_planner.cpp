@@ -13,16 +13,21 @@ namespace trackcover::planners {
 GreedyPlanner::GreedyPlanner(const PlanningContext& context, GreedyOptions options, Transit transit,
                              LoopSettings loop)
     : context_(context), options_(options), transit_(transit), loop_(loop) {
-  // The per-scenario tables are shared precomputation: built when the planner is made, so a
-  // Setup's time is its own placement only. The key names every option the tables depend on,
-  // exactly (threads only sets how they are built).
+  // Built when the planner is made, so a Setup's time is its own placement only.
+  precomputation_ = SharedGreedyPrecomputation(context_, options_);
+}
+
+std::shared_ptr<const GreedyPrecomputation> SharedGreedyPrecomputation(
+    const PlanningContext& context, const GreedyOptions& options) {
+  // The key names every option the tables depend on, exactly (threads only sets how they are
+  // built).
   std::ostringstream key;
-  key << std::hexfloat << "greedy:" << static_cast<int>(options_.value) << ':'
-      << options_.grid_spacing << ':' << options_.comm_range << ':' << options_.refine_tolerance
-      << ':' << options_.control_weight;
-  precomputation_ = context_.Shared<GreedyPrecomputation>(key.str(), [&] {
-    return std::make_shared<const GreedyPrecomputation>(context_.WorldStepCoverage(),
-                                                        context_.scenario(), options_);
+  key << std::hexfloat << "greedy:" << static_cast<int>(options.value) << ':'
+      << options.grid_spacing << ':' << options.comm_range << ':' << options.refine_tolerance << ':'
+      << options.control_weight;
+  return context.Shared<GreedyPrecomputation>(key.str(), [&] {
+    return std::make_shared<const GreedyPrecomputation>(context.WorldStepCoverage(),
+                                                        context.scenario(), options);
   });
 }
 
@@ -110,15 +115,6 @@ void GreedyPlanner::Controls(std::span<const Eigen::VectorXd> states,
   if (keeper_) keeper_->Filter(states, controls);
 }
 
-namespace {
-
-// A re-plan's candidates are this many times sparser than Setup's (each is refined by the same
-// compass search): a ninth of the columns and of the placement's scan, which are most of a
-// re-plan's time on paper_fig5 (docs/closed-loop.md, "Defaults, and why").
-constexpr double kReplanSpacing = 3.0;
-
-}  // namespace
-
 void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
   // The predictive at the middle of every column block of the remaining horizon, each standing
   // for its block's world steps.
@@ -128,8 +124,8 @@ void GreedyPlanner::ReplanOnBelief(const sim::Observation& observation) {
   const int times = (scenario_.NumSteps() - k + block - 1) / block;
   const sim::FastCoverage predictive = ObservedPredictive(
       observation, predictive_grid_, StepTimes(scenario_, k, block, times), scenario_.seed);
-  Deploy(precomputation_->Revalued(predictive, block, kReplanSpacing * options_.grid_spacing), k,
-         observation.vehicle_states);
+  Deploy(precomputation_->Revalued(predictive, block, kGreedyReplanSpacing * options_.grid_spacing),
+         k, observation.vehicle_states);
 }
 
 void GreedyPlanner::Act(const sim::Observation& observation, std::span<Eigen::Vector2d> controls) {

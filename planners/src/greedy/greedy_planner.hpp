@@ -73,6 +73,16 @@ class GreedyPlanner : public sim::Planner {
   sim::PlanReport report_;
 };
 
+// The per-scenario tables of greedy with `options`, shared by every planner of `context` (greedy
+// itself, vim's initial guess and its closed-loop search start).
+std::shared_ptr<const GreedyPrecomputation> SharedGreedyPrecomputation(
+    const PlanningContext& context, const GreedyOptions& options);
+
+// A closed-loop re-plan's candidates are this many times sparser than Setup's (each is refined
+// by the same compass search): a ninth of the columns and of the placement's scan, which are
+// most of a re-plan's time on paper_fig5 (docs/closed-loop.md, "Defaults, and why").
+inline constexpr double kGreedyReplanSpacing = 3.0;
+
 // `default_transit`: the transit parameter's default, "auto", "separated" (the optimal-control
 // planners' fallback) or "direct" (their start: straight drives arrive soonest, and the
 // optimiser does the separating).

@@ -4,8 +4,9 @@
 
 #include "closed_loop/loop_params.hpp"
 #include "closed_loop/predictive.hpp"
-
+#include "greedy/greedy_planner.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
+#include "optimal_control/search_start.hpp"
 #include "optimal_control/vim_optimizer.hpp"
 #include "sites/separation_keeper.hpp"
 
@@ -84,6 +85,7 @@ BeliefReplan VimBeliefReplan(const ParamValues& values) {
   replan.cell = values.Double("predictive_cell");
   replan.hold = values.Int("replan_hold");
   replan.horizon = values.Double("replan_horizon");
+  replan.first_look = values.Bool("first_look");
   replan.optimiser = VimOptimiser(settings);
   return replan;
 }
@@ -262,11 +264,32 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
                           {},
                           "closed loop: iterations of a re-plan's first augmented-Lagrangian "
                           "round (warm-started: it starts near its optimum)"});
+  entry.params.push_back({"search_start",
+                          ParamType::kChoice,
+                          "greedy",
+                          std::nullopt,
+                          std::nullopt,
+                          {"greedy", "none"},
+                          "closed loop, until a sensor first reports: a re-plan also starts from "
+                          "the vehicles driven to greedy's sites on the same predictive, when the "
+                          "predictive rates that above the current plan (a global start where "
+                          "the plan's is local; none: the current plan only)"});
+  entry.params.push_back({"first_look",
+                          ParamType::kBool,
+                          "true",
+                          std::nullopt,
+                          std::nullopt,
+                          {},
+                          "closed loop, until a sensor first reports: a re-plan optimises again "
+                          "on the predictive less what its plan's own earlier looks would see, "
+                          "and flies that when its looks see more first (the probability of a "
+                          "first detection in the window, not the expected detections)"});
   // The re-plans' own settings: set for an open loop, which never reads them, they are refused.
   std::vector<ParamDecl> closed_only;
   for (const ParamDecl& decl : entry.params) {
     if (decl.name == "predictive_cell" || decl.name == "replan_hold" ||
-        decl.name == "replan_horizon" || decl.name == "replan_iterations") {
+        decl.name == "replan_horizon" || decl.name == "replan_iterations" ||
+        decl.name == "search_start" || decl.name == "first_look") {
       closed_only.push_back(decl);
     }
   }
@@ -293,8 +316,15 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
         context.ReportProgress({"optimising", p.iterations, p.coverage, p.violation});
       };
     }
+    BeliefReplan replan = VimBeliefReplan(values);
+    if (ReadLoopSettings(values).closed && values.Choice("search_start") == "greedy") {
+      // greedy's defaults, and its precomputation where vim's start (init: greedy) built it.
+      const GreedyOptions greedy;
+      replan.search_start = GreedySearchStart(SharedGreedyPrecomputation(context, greedy),
+                                              greedy.grid_spacing, greedy.control_weight);
+    }
     return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
-                                                   shared_init, VimBeliefReplan(values));
+                                                   shared_init, std::move(replan));
   };
   return entry;
 }

@@ -112,4 +112,16 @@ void UpdateBeliefs(std::span<TargetBelief> beliefs, std::span<const Look> looks)
 FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const GridGeometry& grid,
                                 std::vector<double> times, std::uint64_t seed, int threads = 1);
 
+// The same predictive (the same particles, flights and draws) with the mass each particle
+// deposits at times[k] reduced by the looks planned before it: its weight is multiplied by
+// (1 - detection_probability) for every look of planned_looks[l], l < k, whose closed disk holds
+// the particle at times[l] (looks' `detected` and false alarms play no part). With a plan's own
+// looks, P_d from it at times[k] is the expected number of targets that its looks at times[k]
+// see first; summed over a plan of disjoint disks, the expected number seen at least once (one
+// target: the probability that it is seen by the last time). `times` must increase; throws
+// std::invalid_argument when planned_looks does not hold one list per time.
+FastCoverage PredictiveCoverage(std::span<const TargetBelief> beliefs, const GridGeometry& grid,
+                                std::vector<double> times, std::uint64_t seed, int threads,
+                                std::span<const std::vector<Look>> planned_looks);
+
 }  // namespace trackcover::sim

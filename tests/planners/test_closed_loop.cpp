@@ -447,7 +447,8 @@ TEST_CASE("before any report a re-plan starts from greedy's sites where the plan
       planners::ValidateParams("vim", registry.Find("vim")->params, {Param("loop", "closed")});
   const int plan_steps = planners::OptimalControlPlanner::PlanSteps(scenario, values);
   const int first = plan_steps / 5;
-  const planners::ControlPlan tail(plan_steps - first, std::vector<Eigen::Vector2d>(1));
+  const planners::ControlPlan tail(plan_steps - first,
+                                   std::vector<Eigen::Vector2d>(1, Eigen::Vector2d::Zero()));
   ReplanInputs inputs(scenario, context, first * (scenario.NumSteps() / plan_steps));
   sim::Observation& observation = inputs.observation;
   const sim::GridGeometry& grid = inputs.grid;
@@ -488,7 +489,7 @@ TEST_CASE("before any report a re-plan starts from greedy's sites where the plan
 TEST_CASE("before any report a re-plan is rated by what its looks see first", "[closed_loop]") {
   // A still target, x1 ~ N((100, 100), 100 I), and four 5 m sensors 12 m from its mean.
   sim::Scenario scenario = planners::testing::StillTargetScenario({100.0, 100.0}, 100.0, 0.05, 6.0);
-  scenario.seed = 4;
+  scenario.seed = 2;
   scenario.sensors.clear();
   for (int i = 0; i < 4; ++i) {
     sim::SensorSpec sensor;
@@ -505,7 +506,8 @@ TEST_CASE("before any report a re-plan is rated by what its looks see first", "[
       planners::ValidateParams("vim", registry.Find("vim")->params, {Param("loop", "closed")});
   const int plan_steps = planners::OptimalControlPlanner::PlanSteps(scenario, values);
   REQUIRE(plan_steps == scenario.NumSteps());  // a planner interval is a world step here
-  const planners::ControlPlan tail(plan_steps, std::vector<Eigen::Vector2d>(n));
+  const planners::ControlPlan tail(plan_steps,
+                                   std::vector<Eigen::Vector2d>(n, Eigen::Vector2d::Zero()));
   ReplanInputs inputs(scenario, context, 0);
   sim::Observation& observation = inputs.observation;
   const sim::GridGeometry& grid = inputs.grid;
@@ -560,8 +562,11 @@ TEST_CASE("before any report a re-plan is rated by what its looks see first", "[
   // flown, which is that plan unless the other rates higher.
   CHECK(rated.seen_first_start == Approx(seen_first(detections.controls)).epsilon(1e-9));
   CHECK(rated.seen_first == Approx(seen_first(rated.controls)).epsilon(1e-9));
-  CHECK(rated.seen_first >= rated.seen_first_start);
-  CHECK((rated.controls == detections.controls) == !rated.from_first_look);
+  // Here the second plan's looks see more first (not so from every start: one step towards
+  // the first-look optimum), so it is flown.
+  CHECK(rated.from_first_look);
+  CHECK(rated.seen_first > 1.1 * rated.seen_first_start);
+  CHECK(rated.controls != detections.controls);
   // Less than the expected detections: every look after the first counts less what it re-sees.
   CHECK(rated.seen_first_start < 0.8 * detections.coverage);
 

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "closed_loop/predictive.hpp"
-#include "greedy/greedy_planner.hpp"
 #include "optimal_control/belief_replan.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/search_start.hpp"
@@ -172,12 +171,8 @@ void BM_Replan(benchmark::State& state, int moment_index, double cell, int hold)
   // The search start as the planner makes it (vim_planner.cpp), its tables built outside the
   // timing.
   const planners::PlanningContext context(s);
-  const planners::GreedyOptions greedy;
-  replan.search_start =
-      planners::GreedySearchStart(planners::SharedGreedyPrecomputation(context, greedy),
-                                  greedy.grid_spacing, greedy.control_weight);
-  const sim::GridGeometry grid =
-      planners::PredictiveGrid(s, planners::PlanningContext(s).Coverage().Grid(), cell);
+  replan.search_start = planners::GreedySearchStart(context);
+  const sim::GridGeometry grid = planners::PredictiveGrid(s, context.Coverage().Grid(), cell);
   const int first = moment.step / (s.NumSteps() / m.plan_steps);
   const sim::Observation observation = moment.Observation(s);
   planners::ReplannedTail replanned;

@@ -35,11 +35,6 @@ struct FlightPlan {
     const std::size_t i = static_cast<std::size_t>(s) * particles + p;
     return origin[i] + (t - start[s]) * velocity[i];
   }
-  // The particle's position at t (past Tf it stands still, as the world's targets do).
-  Eigen::Vector2d PositionAt(int p, double t) const {
-    const double tc = std::min(t, model->intervals.back().end);
-    return PositionAt(model->IntervalAt(tc) - first_interval, p, tc);
-  }
   double DepositedWeight(int k, int p) const {
     return deposited.empty() ? weight[p] : deposited[static_cast<std::size_t>(k) * particles + p];
   }
@@ -97,9 +92,12 @@ void DiscountByLooks(FlightPlan& plan, const std::vector<double>& times,
   for (std::size_t k = 0; k < times.size(); ++k) {
     std::copy(unseen.begin(), unseen.end(), plan.deposited.begin() + k * plan.particles);
     if (looks[k].empty()) continue;
+    // Past Tf particles stand still, as the world's targets do (and as Depositor::At has them).
+    const double tc = std::min(times[k], plan.model->intervals.back().end);
+    const int s = plan.model->IntervalAt(tc) - plan.first_interval;
     for (int p = 0; p < plan.particles; ++p) {
       if (!(unseen[p] > 0.0)) continue;
-      const Eigen::Vector2d x = plan.PositionAt(p, times[k]);
+      const Eigen::Vector2d x = plan.PositionAt(s, p, tc);
       for (const Look& look : looks[k]) {
         if ((x - look.position).squaredNorm() <= look.radius * look.radius) {
           unseen[p] *= 1.0 - look.detection_probability;

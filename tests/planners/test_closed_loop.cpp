@@ -8,7 +8,6 @@
 
 #include "closed_loop/predictive.hpp"
 #include "closed_loop/replan_schedule.hpp"
-#include "greedy/greedy_planner.hpp"
 #include "optimal_control/belief_replan.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/search_start.hpp"
@@ -463,10 +462,7 @@ TEST_CASE("before any report a re-plan starts from greedy's sites where the plan
   CHECK(idle.controls == tail);
   CHECK_FALSE(idle.from_search_start);
 
-  const planners::GreedyOptions greedy;
-  replan.search_start =
-      planners::GreedySearchStart(planners::SharedGreedyPrecomputation(context, greedy),
-                                  greedy.grid_spacing, greedy.control_weight);
+  replan.search_start = planners::GreedySearchStart(context);
   const planners::ReplannedTail searched = replanned();
   INFO("idle J " << idle.coverage << ", from greedy's sites " << searched.start_coverage << " -> "
                  << searched.coverage);

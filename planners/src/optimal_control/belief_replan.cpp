@@ -13,11 +13,10 @@
 namespace trackcover::planners {
 namespace {
 
-// The held intervals of a re-plan's problem: their ends' times, and the predictive there.
+// The held intervals of a re-plan's problem, and the predictive at their ends.
 struct PredictiveIntervals {
   int intervals = 0;
   int world_steps = 0;  // per interval
-  std::vector<double> times;
   sim::FastCoverage predictive;
 };
 
@@ -27,9 +26,10 @@ PredictiveIntervals Predict(const sim::Scenario& scenario, const sim::Observatio
   const int planned = window > 0 ? std::min(window, plan_steps - first) : plan_steps - first;
   const int intervals = (planned + hold - 1) / hold;
   const int world_hold = scenario.NumSteps() / plan_steps;
-  std::vector<double> times = StepTimes(scenario, first * world_hold, hold * world_hold, intervals);
-  sim::FastCoverage predictive = ObservedPredictive(observation, grid, times, scenario.seed, looks);
-  return {intervals, hold * world_hold, std::move(times), std::move(predictive)};
+  return {intervals, hold * world_hold,
+          ObservedPredictive(observation, grid,
+                             StepTimes(scenario, first * world_hold, hold * world_hold, intervals),
+                             scenario.seed, looks)};
 }
 
 ControlProblem ProblemOn(const sim::Scenario& scenario, const sim::Observation& observation,

@@ -8,9 +8,10 @@
 
 namespace trackcover::planners {
 
-SearchStart GreedySearchStart(std::shared_ptr<const GreedyPrecomputation> precomputation,
-                              double grid_spacing, double control_weight) {
-  return [precomputation = std::move(precomputation), grid_spacing, control_weight](
+SearchStart GreedySearchStart(const PlanningContext& context) {
+  const GreedyOptions options;
+  return [precomputation = SharedGreedyPrecomputation(context, options),
+          grid_spacing = options.grid_spacing, control_weight = options.control_weight](
              const sim::Scenario& scenario, std::span<const Eigen::VectorXd> states,
              const sim::FastCoverage& predictive, int steps_per_interval, int intervals) {
     const int n = static_cast<int>(states.size());

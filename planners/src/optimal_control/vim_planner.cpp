@@ -4,7 +4,6 @@
 
 #include "closed_loop/loop_params.hpp"
 #include "closed_loop/predictive.hpp"
-#include "greedy/greedy_planner.hpp"
 #include "optimal_control/optimal_control_planner.hpp"
 #include "optimal_control/search_start.hpp"
 #include "optimal_control/vim_optimizer.hpp"
@@ -318,10 +317,7 @@ PlannerEntry VimPlannerEntry(std::vector<PlannerEntry> init_planners,
     }
     BeliefReplan replan = VimBeliefReplan(values);
     if (ReadLoopSettings(values).closed && values.Choice("search_start") == "greedy") {
-      // greedy's defaults, and its precomputation where vim's start (init: greedy) built it.
-      const GreedyOptions greedy;
-      replan.search_start = GreedySearchStart(SharedGreedyPrecomputation(context, greedy),
-                                              greedy.grid_spacing, greedy.control_weight);
+      replan.search_start = GreedySearchStart(context);
     }
     return std::make_unique<OptimalControlPlanner>("vim", context, values, VimOptimiser(settings),
                                                    shared_init, std::move(replan));
